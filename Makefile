@@ -1,0 +1,74 @@
+# cmac-thesis-companion — build and test entry points. See README.md.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+JOBS   ?= 2
+ASSETS := book/_offline_static
+CACHE  := book/_build/.jupyter_cache
+
+# npm packages bundled into the HTML so the book works from file:// without a network
+MATHJAX_VER   := 3.2.2
+REQUIREJS_VER := 2.3.7
+HTMLMGR_VER   := 1.0.15
+
+.PHONY: help venv book book-quick test test-unit test-notebooks test-results lint figures bench clean assets
+
+help:
+	@echo "make book    - install into .venv, execute all notebooks (full mode), build HTML in book/_build/html"
+	@echo "make test    - install into .venv, run unit tests and execute every notebook in quick mode"
+	@echo "make figures - regenerate every registered figure/table into build/reproduced/"
+	@echo "make lint    - ruff"
+	@echo "make bench   - benchmarks (speed ratios)"
+	@echo "make clean   - remove build outputs (keeps .venv)"
+
+$(STAMP): pyproject.toml requirements-lock.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -c requirements-lock.txt -e '.[book,dev]'
+	$(PY) -m ipykernel install --sys-prefix --name python3 >/dev/null
+	touch $@
+
+venv: $(STAMP)
+
+$(ASSETS)/.done: Makefile
+	rm -rf $(ASSETS) build/npm && mkdir -p $(ASSETS) build/npm
+	cd build/npm && npm pack --silent mathjax@$(MATHJAX_VER) requirejs@$(REQUIREJS_VER) \
+	    @jupyter-widgets/html-manager@$(HTMLMGR_VER) >/dev/null
+	tar xzf build/npm/mathjax-$(MATHJAX_VER).tgz -C build/npm && mv build/npm/package/es5 $(ASSETS)/mathjax && rm -rf build/npm/package
+	tar xzf build/npm/requirejs-$(REQUIREJS_VER).tgz -C build/npm && cp build/npm/package/require.js $(ASSETS)/require.js && rm -rf build/npm/package
+	tar xzf build/npm/jupyter-widgets-html-manager-$(HTMLMGR_VER).tgz -C build/npm && cp build/npm/package/dist/embed-amd.js $(ASSETS)/embed-amd.js && rm -rf build/npm/package
+	touch $@
+
+assets: $(ASSETS)/.done
+
+# Full-mode book. The cache guard wipes the execution cache when thesis_lib, data/ or the lock change
+# (the Jupyter cache keys only on code cells).
+book: $(STAMP) $(ASSETS)/.done
+	$(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint
+	env -u THESIS_QUICK $(VENV)/bin/jupyter-book build book --builder html -W -n --keep-going
+	@echo "Book: book/_build/html/index.html"
+
+book-quick: $(STAMP) $(ASSETS)/.done
+	THESIS_QUICK=1 $(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint
+	THESIS_QUICK=1 $(VENV)/bin/jupyter-book build book --builder html -W -n --keep-going
+
+test: $(STAMP)
+	rm -rf build/results/quick
+	THESIS_QUICK=1 MPLBACKEND=Agg $(VENV)/bin/pytest -n $(JOBS) tests --nbmake book --nbmake-timeout=600 -p no:cacheprovider
+	THESIS_QUICK=1 $(VENV)/bin/pytest -p no:cacheprovider -q tests_after_notebooks
+
+test-unit: $(STAMP)
+	THESIS_QUICK=1 MPLBACKEND=Agg $(VENV)/bin/pytest -n $(JOBS) tests -p no:cacheprovider
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check thesis_lib tests tests_after_notebooks benchmarks
+
+figures: $(STAMP)
+	MPLBACKEND=Agg $(PY) -m thesis_lib reproduce --all
+
+bench: $(STAMP)
+	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+clean:
+	rm -rf book/_build build $(ASSETS) .pytest_cache .ruff_cache .hypothesis
+	find . -name __pycache__ -not -path './.venv/*' -prune -exec rm -rf {} +

@@ -1,0 +1,56 @@
+# Jupyter Book 1.x configuration (Sphinx). Built by `make book`; see README.md.
+title: "CMAC, fuzzy CMAC and biped footstep planning — an executable thesis companion"
+author: "cmac-thesis-companion contributors"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, _offline_static, "**.ipynb_checkpoints", README.md]
+
+execute:
+  execute_notebooks: cache
+  cache: _build/.jupyter_cache
+  timeout: 900
+  allow_errors: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+
+bibtex_bibfiles:
+  - references.bib
+
+html:
+  use_issues_button: false
+  use_repository_button: false
+  use_download_button: true
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  thebe: false
+
+sphinx:
+  extra_extensions:
+    - sphinx_proof
+    - sphinx_exercise
+  config:
+    nb_execution_raise_on_error: true
+    nb_execution_show_tb: true
+    nb_merge_streams: true
+    bibtex_reference_style: author_year
+    html_static_path: [_offline_static]
+    mathjax_path: mathjax/tex-chtml.js
+    nb_ipywidgets_js:
+      require.js: {}
+      embed-amd.js:
+        data-jupyter-widgets-cdn: "about:blank"
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    numfig: true
+    html_theme_options:
+      search_bar_text: "Search this book…"
+      use_download_button: true

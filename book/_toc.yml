@@ -1,0 +1,24 @@
+# Table of contents: front page, one notebook per thesis chapter (with sub-sections), then appendices.
+format: jb-book
+root: intro
+parts:
+  - caption: Chapters
+    chapters:
+      - file: ch01_introduction
+      - file: ch02_literature_timeline
+      - file: ch03_cmac_qlearning
+        sections:
+          - file: ch03_q_lambda
+      - file: ch04_fuzzy_cmac_hcfcmac
+        sections:
+          - file: ch04_arm_control
+      - file: ch05_footstep_planning
+      - file: ch06_biped_model
+      - file: ch07_conclusions
+  - caption: Appendices
+    chapters:
+      - file: appendix_reproduction_report
+      - file: appendix_errata
+      - file: appendix_figure_index
+      - file: appendix_bibliography
+      - file: appendix_abbreviations

@@ -1,0 +1,85 @@
+"""Registry of reproducible thesis figures and tables.
+
+Each chapter module registers functions with :func:`register`; the CLI
+(``python -m thesis_lib reproduce``) and the notebooks call the same functions, so a figure in the book
+and a figure regenerated from the command line come from one code path.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+# Thesis numbers ("fig4.7", "fig5.5a", "tab4.3") or companion extras not in the thesis ("fig2.x_timeline").
+_ID = re.compile(r"^(fig|tab)(\d+)\.(?:(\d+)([a-z]?)|x_([a-z0-9_]+))$")
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """A registered figure or table generator."""
+
+    id: str
+    kind: str  # "figure" | "table"
+    chapter: int
+    title: str
+    func: Callable[..., Any]
+    module: str
+
+    def run(self, **kwargs: Any) -> Any:
+        return self.func(**kwargs)
+
+
+_REGISTRY: dict[str, Experiment] = {}
+_LOADED = False
+
+
+def register(exp_id: str, *, kind: str, chapter: int, title: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Decorator: register ``func`` as the generator of thesis figure/table ``exp_id`` (e.g. ``"fig4.7"``)."""
+    m = _ID.match(exp_id)
+    if not m:
+        raise ValueError(
+            f"experiment id {exp_id!r} must look like 'fig4.7', 'fig5.5a', 'tab4.1' or 'fig2.x_timeline'"
+        )
+    if kind not in ("figure", "table"):
+        raise ValueError(f"kind must be 'figure' or 'table', got {kind!r}")
+    if (m.group(1) == "fig") != (kind == "figure"):
+        raise ValueError(f"id {exp_id!r} does not match kind {kind!r}")
+    if int(m.group(2)) != chapter:
+        raise ValueError(f"id {exp_id!r} does not belong to chapter {chapter}")
+
+    def deco(func: Callable[..., Any]) -> Callable[..., Any]:
+        if exp_id in _REGISTRY and _REGISTRY[exp_id].func.__qualname__ != func.__qualname__:
+            raise ValueError(f"experiment {exp_id!r} registered twice")
+        _REGISTRY[exp_id] = Experiment(exp_id, kind, chapter, title, func, func.__module__)
+        return func
+
+    return deco
+
+
+def load_all() -> dict[str, Experiment]:
+    """Import every chapter module of this package and return the registry."""
+    global _LOADED
+    if not _LOADED:
+        for info in pkgutil.iter_modules(__path__):
+            importlib.import_module(f"{__name__}.{info.name}")
+        _LOADED = True
+    return dict(sorted(_REGISTRY.items(), key=lambda kv: _sort_key(kv[0])))
+
+
+def _sort_key(exp_id: str) -> tuple[int, str, int, str]:
+    m = _ID.match(exp_id)
+    assert m
+    number = int(m.group(3)) if m.group(3) else 10_000
+    return (int(m.group(2)), m.group(1), number, m.group(4) or m.group(5) or "")
+
+
+def get(exp_id: str) -> Experiment:
+    """The experiment with id ``exp_id`` (``"fig4.7"``; ``"4.7"`` is accepted with ``kind`` implied)."""
+    reg = load_all()
+    if exp_id not in reg:
+        raise KeyError(f"no registered experiment {exp_id!r}; known: {', '.join(reg) or 'none'}")
+    return reg[exp_id]

@@ -1,0 +1,313 @@
+"""The thesis-vs-reproduced registry.
+
+Reference values (what the thesis reports) live in ``data/thesis_reported/*.yaml``, one row per number
+or claim. Notebooks compute their own values and call :func:`record`; :func:`compare` sets the two side
+by side with a verdict. Nothing here ever copies a thesis value into a result.
+
+Row schema (validated by :func:`load_reported`)::
+
+    id: tab4.1.SIN.N_c      # <fig|tab|sec|eq><chapter>.<...>
+    value: 434              # number, or string for qualitative claims
+    unit: cells
+    source: Table 4.1
+    kind: exact | stochastic | qualitative
+    tolerance: 0            # absolute, in `unit` (null for qualitative)
+    note: ...               # optional
+    missing_information: ...  # optional — why it cannot be reproduced
+"""
+
+from __future__ import annotations
+
+import fcntl
+import fnmatch
+import json
+import math
+import os
+import re
+import tempfile
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+
+from thesis_lib import __version__, config
+
+ID_PATTERN = re.compile(r"^(fig|tab|sec|eq)(\d+)\.[A-Za-z0-9_.^+\-()]+$")
+KINDS = ("exact", "stochastic", "qualitative")
+REQUIRED = ("id", "value", "unit", "source", "kind", "tolerance")
+OPTIONAL = ("note", "missing_information")
+
+REPRODUCED = "reproduced"
+CLOSE = "close"
+DIFFERS = "differs"
+QUAL_YES = "qualitatively reproduced"
+QUAL_NO = "not reproduced"
+MISSING = "not reproducible: missing information"
+PENDING = "pending"
+VERDICTS = (REPRODUCED, CLOSE, DIFFERS, QUAL_YES, QUAL_NO, MISSING, PENDING)
+
+_REPORTED_DIR = config.DATA_DIR / "thesis_reported"
+
+
+class RegistryError(ValueError):
+    """A registry file or a recorded result breaks the schema."""
+
+
+@dataclass(frozen=True)
+class Reported:
+    """One number or claim reported by the thesis."""
+
+    id: str
+    value: Any
+    unit: str
+    source: str
+    kind: str
+    tolerance: float | None
+    note: str = ""
+    missing_information: str = ""
+
+    @property
+    def chapter(self) -> int:
+        return chapter_of(self.id)
+
+
+def chapter_of(row_id: str) -> int:
+    """Chapter number encoded in a registry id (``tab4.1.SIN.N_c`` → 4)."""
+    m = ID_PATTERN.match(row_id)
+    if not m:
+        raise RegistryError(
+            f"registry id {row_id!r} must look like '<fig|tab|sec|eq><chapter>.<detail>', e.g. 'tab4.1.SIN.N_c'"
+        )
+    return int(m.group(2))
+
+
+def _validate_row(row: Any, where: str) -> Reported:
+    if not isinstance(row, dict):
+        raise RegistryError(f"{where}: each row must be a mapping, got {type(row).__name__}")
+    missing = [k for k in REQUIRED if k not in row]
+    if missing:
+        raise RegistryError(f"{where}: row {row.get('id', '?')!r} lacks field(s) {missing}")
+    unknown = sorted(set(row) - set(REQUIRED) - set(OPTIONAL))
+    if unknown:
+        raise RegistryError(f"{where}: row {row['id']!r} has unknown field(s) {unknown}")
+    rid = row["id"]
+    if not isinstance(rid, str):
+        raise RegistryError(f"{where}: id must be a string, got {rid!r}")
+    chapter_of(rid)
+    kind = row["kind"]
+    if kind not in KINDS:
+        raise RegistryError(f"{where}: row {rid!r} kind must be one of {KINDS}, got {kind!r}")
+    value, tol = row["value"], row["tolerance"]
+    if kind in ("exact", "stochastic"):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise RegistryError(f"{where}: row {rid!r} of kind {kind} needs a numeric value, got {value!r}")
+        if isinstance(tol, bool) or not isinstance(tol, (int, float)) or tol < 0:
+            raise RegistryError(f"{where}: row {rid!r} needs a tolerance >= 0, got {tol!r}")
+    else:
+        if value is None or (isinstance(value, str) and not value.strip()):
+            raise RegistryError(f"{where}: qualitative row {rid!r} needs the claim as its value")
+        if tol is not None:
+            raise RegistryError(f"{where}: qualitative row {rid!r} must have tolerance null")
+    for key in ("unit", "source"):
+        if not isinstance(row[key], str):
+            raise RegistryError(f"{where}: row {rid!r} field {key!r} must be a string")
+    return Reported(
+        id=rid, value=value, unit=row["unit"], source=row["source"], kind=kind,
+        tolerance=None if tol is None else float(tol),
+        note=str(row.get("note") or ""), missing_information=str(row.get("missing_information") or ""),
+    )
+
+
+def load_reported(directory: Path | None = None) -> dict[str, Reported]:
+    """Load and validate every ``*.yaml`` registry file; ids must be unique across files."""
+    directory = _REPORTED_DIR if directory is None else Path(directory)
+    rows: dict[str, Reported] = {}
+    for path in sorted(directory.glob("*.yaml")):
+        content = yaml.safe_load(path.read_text(encoding="utf-8"))
+        if content is None:
+            continue
+        if not isinstance(content, list):
+            raise RegistryError(f"{path.name}: the file must hold a YAML list of rows")
+        for i, raw in enumerate(content):
+            row = _validate_row(raw, f"{path.name}[{i}]")
+            if row.id in rows:
+                raise RegistryError(f"{path.name}: duplicate id {row.id!r}")
+            rows[row.id] = row
+    return rows
+
+
+def reference(row_id: str) -> Reported:
+    """The thesis's reported row ``row_id`` (raises ``KeyError`` naming the id if unknown)."""
+    rows = load_reported()
+    if row_id not in rows:
+        raise KeyError(f"no registry row {row_id!r} in data/thesis_reported/")
+    return rows[row_id]
+
+
+# --------------------------------------------------------------------------- results
+
+def results_dir(mode: str | None = None) -> Path:
+    """Where results of the given mode are stored (``build/results/<mode>/``)."""
+    return config.BUILD_DIR / "results" / (mode or config.MODE)
+
+
+def _atomic_write_json(path: Path, data: Any) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(data, fh, indent=1, sort_keys=True, default=_json_default)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _json_default(obj: Any) -> Any:
+    try:
+        import numpy as np
+
+        if isinstance(obj, np.generic):
+            return obj.item()
+        if isinstance(obj, np.ndarray):
+            return obj.tolist()
+    except ImportError:  # pragma: no cover
+        pass
+    raise TypeError(f"cannot store {type(obj).__name__} in the results file")
+
+
+_T0 = time.perf_counter()
+
+
+def record(
+    row_id: str,
+    value: Any,
+    *,
+    spread: float | None = None,
+    seeds: Sequence[int] | None = None,
+    detail: str = "",
+    verdict: str | None = None,
+    reason: str = "",
+) -> dict[str, Any]:
+    """Store our value for registry row ``row_id`` in ``build/results/<mode>/chNN.json``.
+
+    ``value`` is a number for exact/stochastic rows (for stochastic rows the mean over ``seeds``, with
+    ``spread`` its standard deviation), a ``bool`` for qualitative rows (does the claim hold in our runs?),
+    or ``None`` together with an explicit ``verdict`` (e.g. :data:`MISSING`) and a ``reason``.
+    """
+    ref = reference(row_id)
+    if verdict is not None and verdict not in VERDICTS:
+        raise ValueError(f"verdict must be one of {VERDICTS}, got {verdict!r}")
+    if value is None and verdict is None:
+        raise ValueError(f"{row_id}: value None needs an explicit verdict and reason")
+    if verdict in (MISSING, PENDING) and not reason:
+        raise ValueError(f"{row_id}: verdict {verdict!r} needs a reason")
+    if value is not None:
+        if ref.kind == "qualitative":
+            if not isinstance(value, (bool,)) and type(value).__name__ != "bool_":
+                raise TypeError(f"{row_id} is qualitative: record a bool (does the claim hold?), got {value!r}")
+            value = bool(value)
+        else:
+            try:
+                value = float(value)
+            except (TypeError, ValueError) as exc:
+                raise TypeError(f"{row_id} needs a numeric value, got {value!r}") from exc
+            if not math.isfinite(value):
+                raise ValueError(f"{row_id}: value must be finite, got {value}")
+    if spread is not None:
+        spread = float(spread)
+        if not math.isfinite(spread) or spread < 0:
+            raise ValueError(f"{row_id}: spread must be finite and >= 0, got {spread}")
+    entry = {
+        "id": row_id,
+        "value": value,
+        "spread": spread,
+        "seeds": list(seeds) if seeds is not None else None,
+        "detail": detail,
+        "verdict": verdict,
+        "reason": reason,
+        "provenance": {
+            "commit": config.git_commit(),
+            "version": __version__,
+            "mode": config.MODE,
+            "wall_time_s": round(time.perf_counter() - _T0, 3),
+            "recorded_at": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+        },
+    }
+    path = results_dir() / f"ch{ref.chapter:02d}.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    # Two notebooks of one chapter may run in parallel (pytest -n 2): serialise read-modify-write.
+    with open(path.with_suffix(".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        data = json.loads(path.read_text(encoding="utf-8")) if path.exists() else {}
+        data[row_id] = entry
+        _atomic_write_json(path, data)
+    return entry
+
+
+def load_results(mode: str | None = None) -> dict[str, dict[str, Any]]:
+    """All recorded results of a mode, keyed by id."""
+    out: dict[str, dict[str, Any]] = {}
+    d = results_dir(mode)
+    for path in sorted(d.glob("ch*.json")) if d.is_dir() else []:
+        out.update(json.loads(path.read_text(encoding="utf-8")))
+    return out
+
+
+def judge(ref: Reported, result: dict[str, Any] | None) -> tuple[str, str, float | None]:
+    """Verdict, reason and difference (ours − thesis) for one row."""
+    if result is None:
+        if ref.missing_information:
+            return MISSING, ref.missing_information, None
+        return PENDING, "no result recorded yet", None
+    if result.get("verdict"):
+        return result["verdict"], result.get("reason") or result.get("detail", ""), None
+    ours = result.get("value")
+    if ref.kind == "qualitative":
+        return (QUAL_YES if ours else QUAL_NO), result.get("detail", ""), None
+    diff = float(ours) - float(ref.value)
+    tol = float(ref.tolerance or 0.0)
+    if abs(diff) <= tol + 1e-12 * max(1.0, abs(float(ref.value))):
+        return REPRODUCED, f"|difference| ≤ tolerance {tol:g}", diff
+    if ref.kind == "stochastic" and abs(diff) <= 3 * tol:
+        return CLOSE, f"within 3 × tolerance {tol:g}", diff
+    return DIFFERS, f"|difference| > tolerance {tol:g}", diff
+
+
+def compare(
+    chapter: int | None = None, ids: Sequence[str] | None = None, mode: str | None = None
+) -> pd.DataFrame:
+    """Thesis value, ours, difference and verdict for every registry row (optionally filtered).
+
+    ``ids`` are glob patterns (``"tab4.1.*"``); ``chapter`` keeps rows of that chapter.
+    """
+    rows = load_reported()
+    results = load_results(mode)
+    records = []
+    for ref in rows.values():
+        if chapter is not None and ref.chapter != chapter:
+            continue
+        if ids is not None and not any(fnmatch.fnmatchcase(ref.id, pat) for pat in ids):
+            continue
+        res = results.get(ref.id)
+        verdict, reason, diff = judge(ref, res)
+        ours = None if res is None else res.get("value")
+        records.append({
+            "id": ref.id, "source": ref.source, "thesis": ref.value, "unit": ref.unit, "ours": ours,
+            "spread": None if res is None else res.get("spread"),
+            "difference": diff, "verdict": verdict, "reason": reason,
+            "seeds": None if res is None or res.get("seeds") is None else len(res["seeds"]),
+        })
+    cols = ["id", "source", "thesis", "unit", "ours", "spread", "difference", "verdict", "reason", "seeds"]
+    return pd.DataFrame.from_records(records, columns=cols)
+
+
+def verdict_counts(df: pd.DataFrame) -> pd.DataFrame:
+    """Counts of rows per verdict (all verdicts listed, zeros included)."""
+    counts = df["verdict"].value_counts()
+    return pd.DataFrame({"verdict": list(VERDICTS), "rows": [int(counts.get(v, 0)) for v in VERDICTS]})
