@@ -14,6 +14,7 @@ Row schema (validated by :func:`load_reported`)::
     tolerance: 0            # absolute, in `unit` (null for qualitative)
     note: ...               # optional
     missing_information: ...  # optional — why it cannot be reproduced
+    pending: ...            # optional — why no notebook computes it yet (e.g. chapter not built)
 """
 
 from __future__ import annotations
@@ -39,7 +40,7 @@ from thesis_lib import __version__, config
 ID_PATTERN = re.compile(r"^(fig|tab|sec|eq)(\d+)\.[A-Za-z0-9_.^+\-()]+$")
 KINDS = ("exact", "stochastic", "qualitative")
 REQUIRED = ("id", "value", "unit", "source", "kind", "tolerance")
-OPTIONAL = ("note", "missing_information")
+OPTIONAL = ("note", "missing_information", "pending")
 
 REPRODUCED = "reproduced"
 CLOSE = "close"
@@ -69,6 +70,7 @@ class Reported:
     tolerance: float | None
     note: str = ""
     missing_information: str = ""
+    pending: str = ""
 
     @property
     def chapter(self) -> int:
@@ -119,6 +121,7 @@ def _validate_row(row: Any, where: str) -> Reported:
         id=rid, value=value, unit=row["unit"], source=row["source"], kind=kind,
         tolerance=None if tol is None else float(tol),
         note=str(row.get("note") or ""), missing_information=str(row.get("missing_information") or ""),
+        pending=str(row.get("pending") or ""),
     )
 
 
@@ -264,7 +267,7 @@ def judge(ref: Reported, result: dict[str, Any] | None) -> tuple[str, str, float
     if result is None:
         if ref.missing_information:
             return MISSING, ref.missing_information, None
-        return PENDING, "no result recorded yet", None
+        return PENDING, ref.pending or "no result recorded yet", None
     if result.get("verdict"):
         return result["verdict"], result.get("reason") or result.get("detail", ""), None
     ours = result.get("value")

@@ -1,0 +1,113 @@
+"""The thesis-vs-reproduced registry: schema validation, recording, verdicts."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import given
+from hypothesis import strategies as st
+
+from thesis_lib import config, repro
+
+ROWS = [
+    {"id": "tab9.1.a", "value": 434, "unit": "cells", "source": "Table 9.1", "kind": "exact", "tolerance": 0},
+    {"id": "fig9.2.rate", "value": 27.1, "unit": "%", "source": "Fig 9.2", "kind": "stochastic",
+     "tolerance": 5.0},
+    {"id": "sec9.3.claim", "value": "A beats B", "unit": "", "source": "§9.3", "kind": "qualitative",
+     "tolerance": None},
+    {"id": "fig9.4.n", "value": 3, "unit": "", "source": "Fig 9.4", "kind": "exact", "tolerance": 0,
+     "missing_information": "parameters not given"},
+]
+
+
+@pytest.fixture
+def registry(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    d = tmp_path / "reported"
+    d.mkdir()
+    (d / "ch09.yaml").write_text(yaml.safe_dump(ROWS, allow_unicode=True))
+    monkeypatch.setattr(repro, "_REPORTED_DIR", d)
+    monkeypatch.setattr(config, "BUILD_DIR", tmp_path / "build")
+    return d
+
+
+def test_real_registry_validates() -> None:
+    rows = repro.load_reported()
+    for row in rows.values():
+        assert row.chapter in range(1, 8)
+        assert row.kind in repro.KINDS
+
+
+def test_verdicts(registry: Path) -> None:
+    assert repro.compare().set_index("id").loc["tab9.1.a", "verdict"] == repro.PENDING
+    repro.record("tab9.1.a", 434)
+    repro.record("fig9.2.rate", 35.0, spread=2.0, seeds=[0, 1, 2])
+    repro.record("sec9.3.claim", False, detail="B won")
+    df = repro.compare(chapter=9).set_index("id")
+    assert df.loc["tab9.1.a", "verdict"] == repro.REPRODUCED and df.loc["tab9.1.a", "difference"] == 0
+    assert df.loc["fig9.2.rate", "verdict"] == repro.CLOSE
+    assert math.isclose(df.loc["fig9.2.rate", "difference"], 7.9)
+    assert df.loc["sec9.3.claim", "verdict"] == repro.QUAL_NO
+    assert df.loc["fig9.4.n", "verdict"] == repro.MISSING
+    repro.record("fig9.2.rate", 60.0)
+    assert repro.compare(ids=["fig9.*"]).set_index("id").loc["fig9.2.rate", "verdict"] == repro.DIFFERS
+    counts = repro.verdict_counts(repro.compare()).set_index("verdict")["rows"]
+    assert counts.sum() == len(ROWS)
+
+
+def test_results_file_has_provenance(registry: Path) -> None:
+    repro.record("tab9.1.a", 433, seeds=[0])
+    data = json.loads((repro.results_dir() / "ch09.json").read_text())
+    prov = data["tab9.1.a"]["provenance"]
+    assert prov["mode"] == config.MODE and prov["commit"] and prov["version"]
+    assert repro.compare().set_index("id").loc["tab9.1.a", "verdict"] == repro.DIFFERS
+
+
+def test_record_rejects_bad_values(registry: Path) -> None:
+    with pytest.raises(KeyError, match="no registry row"):
+        repro.record("tab9.9.zzz", 1)
+    with pytest.raises(ValueError, match="finite"):
+        repro.record("tab9.1.a", float("nan"))
+    with pytest.raises(TypeError, match="bool"):
+        repro.record("sec9.3.claim", 0.5)
+    with pytest.raises(ValueError, match="verdict"):
+        repro.record("tab9.1.a", None)
+    with pytest.raises(ValueError, match="reason"):
+        repro.record("tab9.1.a", None, verdict=repro.MISSING)
+    with pytest.raises(ValueError, match="verdict must be"):
+        repro.record("tab9.1.a", 1, verdict="great")
+
+
+@pytest.mark.parametrize("bad, match", [
+    ({"id": "table4", "value": 1, "unit": "", "source": "s", "kind": "exact", "tolerance": 0}, "must look like"),
+    ({"id": "tab4.1.x", "value": 1, "unit": "", "source": "s", "kind": "exactish", "tolerance": 0}, "kind"),
+    ({"id": "tab4.1.x", "value": "a", "unit": "", "source": "s", "kind": "exact", "tolerance": 0}, "numeric"),
+    ({"id": "tab4.1.x", "value": 1, "unit": "", "source": "s", "kind": "exact", "tolerance": -1}, "tolerance"),
+    ({"id": "tab4.1.x", "value": "c", "unit": "", "source": "s", "kind": "qualitative", "tolerance": 1}, "null"),
+    ({"id": "tab4.1.x", "value": 1, "unit": "", "source": "s", "kind": "exact"}, "lacks"),
+    ({"id": "tab4.1.x", "value": 1, "unit": "", "source": "s", "kind": "exact", "tolerance": 0, "foo": 1},
+     "unknown"),
+])
+def test_schema_errors(tmp_path: Path, bad: dict, match: str) -> None:
+    (tmp_path / "x.yaml").write_text(yaml.safe_dump([bad]))
+    with pytest.raises(repro.RegistryError, match=match):
+        repro.load_reported(tmp_path)
+
+
+def test_duplicate_ids_rejected(tmp_path: Path) -> None:
+    (tmp_path / "a.yaml").write_text(yaml.safe_dump([ROWS[0]]))
+    (tmp_path / "b.yaml").write_text(yaml.safe_dump([ROWS[0]]))
+    with pytest.raises(repro.RegistryError, match="duplicate"):
+        repro.load_reported(tmp_path)
+
+
+@given(thesis=st.floats(-1e6, 1e6), diff=st.floats(0, 1e3), tol=st.floats(0.001, 100))
+def test_exact_verdict_is_tolerance_test(thesis: float, diff: float, tol: float) -> None:
+    ref = repro.Reported("tab9.1.a", thesis, "", "s", "exact", tol)
+    verdict, _, d = repro.judge(ref, {"value": thesis + diff})
+    assert d is not None
+    assert (verdict == repro.REPRODUCED) == (abs(d) <= tol + 1e-12 * max(1.0, abs(thesis)))
+    assert verdict in (repro.REPRODUCED, repro.DIFFERS)

@@ -1,0 +1,30 @@
+"""Runs after every notebook has executed (second stage of `make test`).
+
+Every registry row must have a result, or an explicit reason why not (missing information in the
+thesis, or a chapter not built yet); exact rows must match the thesis within their tolerance.
+Stochastic rows are reported, never forced.
+"""
+
+from __future__ import annotations
+
+from thesis_lib import repro
+
+
+def test_every_row_has_result_or_reason() -> None:
+    df = repro.compare()
+    assert len(df) > 0
+    silent = df[(df["verdict"] == repro.PENDING) & (df["reason"] == "no result recorded yet")]
+    assert silent.empty, f"rows with neither a result nor a reason: {silent['id'].tolist()}"
+    for _, row in df.iterrows():
+        if row["verdict"] in (repro.MISSING, repro.PENDING):
+            assert row["reason"], row["id"]
+
+
+def test_exact_rows_match() -> None:
+    rows = repro.load_reported()
+    df = repro.compare().set_index("id")
+    for rid, ref in rows.items():
+        if ref.kind == "exact" and df.loc[rid, "ours"] is not None and df.loc[rid, "verdict"] in (
+                repro.REPRODUCED, repro.DIFFERS):
+            assert df.loc[rid, "verdict"] == repro.REPRODUCED, (
+                f"{rid}: exact row differs: thesis {ref.value}, ours {df.loc[rid, 'ours']}")
