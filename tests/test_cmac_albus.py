@@ -1,0 +1,150 @@
+"""AlbusCMAC, memories and memory_size (thesis eqs 3.1-3.3, 4.32-4.37)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from thesis_lib.cmac import AlbusCMAC, cell_geometry, e_square, memory_size, relative_rms_error, rmse, tae
+from thesis_lib.cmac.memory import HashedMemory, SparseMemory
+
+
+def test_memory_size_table_4_1():
+    assert memory_size(0.0148, 15, 0.0, 2 * np.pi, dims=1) == 434
+    assert memory_size(0.00247, 41, 0.0, 1.0, dims=2) == 4940
+    g = cell_geometry(0.00247, 41, 0.0, 1.0, dims=2)
+    assert g.N_c0 == 10 and abs(g.S_c - 0.10127) < 1e-12
+    # the stated SIN domain [0, 1] does not give 434
+    assert memory_size(0.0148, 15, 0.0, 1.0, dims=1) != 434
+
+
+def test_memory_size_formula_general_dims():
+    g = cell_geometry(0.1, 3, 0.0, 3.0, dims=3)  # S_c = 0.3, N_c0 = 10
+    assert g.N_c == 10**3 + 11**3 * 2
+
+
+@given(st.floats(0.01, 0.3), st.integers(1, 9), st.integers(1, 2), st.integers(0, 10_000))
+def test_exactly_n_layers_active_cells(q, nl, dims, seed):
+    m = AlbusCMAC(q, nl, low=-1.0, high=2.0, dims=dims)
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(-1, 2, (50, dims))
+    X[0] = -1.0
+    X[1] = 2.0  # both domain edges
+    ids = m.active_cells(X)
+    assert ids.shape == (50, nl)
+    assert all(len(set(r)) == nl for r in ids.tolist())  # one distinct cell per layer
+    assert ids.min() >= 0 and ids.max() < m.n_virtual
+    a = m.association_vector(X[2])
+    assert a.sum() == nl  # eq 3.1: N_l ones
+
+
+@given(st.integers(2, 12), st.integers(0, 1000))
+def test_locality(nl, seed):
+    """Training at x0 changes the output exactly where inputs share a cell, i.e. |Δlevel| < N_l."""
+    rng = np.random.default_rng(seed)
+    q = 0.05
+    m = AlbusCMAC(q, nl, 0.0, 5.0)
+    x0 = rng.uniform(1.0, 4.0)
+    grid = np.linspace(0, 5, 801)
+    before = m.predict(grid)
+    m.partial_fit(x0, 1.0, lr=0.7)
+    changed = np.abs(m.predict(grid) - before) > 1e-12
+    lev = m.quantize(grid)[:, 0]
+    lev0 = m.quantize(np.array([x0]))[0, 0]
+    assert np.array_equal(changed, np.abs(lev - lev0) < nl)
+    # nothing changes further away than the generalisation width S_c = q * N_l
+    assert not changed[np.abs(grid - x0) >= q * nl + q].any()
+
+
+def test_partial_fit_is_eq_3_2():
+    m = AlbusCMAC(0.1, 4, 0.0, 1.0)
+    e = m.partial_fit(0.33, 2.0, lr=0.5)
+    assert e[0] == pytest.approx(2.0)
+    assert m.predict(np.array([0.33]))[0] == pytest.approx(0.5 * 2.0)  # N_l cells each + βe/N_l
+
+
+def test_sin_table_4_1_structure_fits():
+    rng = np.random.default_rng(1)
+    X = rng.uniform(0, 2 * np.pi, 100)
+    y = np.sin(X)
+    m = AlbusCMAC(0.0148, 15, 0.0, 2 * np.pi)
+    m.fit(X, y, epochs=50, lr=1.0, batch_size=1)
+    assert e_square(y, m.predict(X)) < 0.01
+    m2 = AlbusCMAC(0.0148, 15, 0.0, 2 * np.pi)
+    m2.fit(X, y, epochs=300, lr=1.0)  # vectorised epoch-averaged rule
+    assert e_square(y, m2.predict(X)) < 0.01
+
+
+def test_multi_output_and_multi_dim():
+    rng = np.random.default_rng(2)
+    X = rng.uniform([0, -1], [1, 1], (300, 2))
+    Y = np.c_[X[:, 0] + X[:, 1], X[:, 0] * X[:, 1]]
+    m = AlbusCMAC([0.05, 0.1], 5, low=[0, -1], high=[1, 1], n_outputs=2)
+    m.fit(X, Y, epochs=100, lr=1.0)
+    P = m.predict(X)
+    assert P.shape == (300, 2)
+    assert rmse(Y, P) < 0.05
+    # each output learns independently: same as two single-output CMACs
+    m0 = AlbusCMAC([0.05, 0.1], 5, low=[0, -1], high=[1, 1])
+    m0.fit(X, Y[:, 0], epochs=100, lr=1.0)
+    np.testing.assert_allclose(P[:, 0], m0.predict(X), atol=1e-12)
+
+
+@pytest.mark.parametrize("batch_size", [None, 1, 7])
+def test_sparse_equals_dense(batch_size):
+    rng = np.random.default_rng(3)
+    X = rng.uniform(0, 1, (120, 2))
+    y = np.sin(3 * X[:, 0]) + X[:, 1]
+    d = AlbusCMAC(0.02, 6, 0, 1, dims=2)
+    s = AlbusCMAC(0.02, 6, 0, 1, dims=2, memory="sparse")
+    d.fit(X, y, epochs=5, lr=0.8, batch_size=batch_size)
+    s.fit(X, y, epochs=5, lr=0.8, batch_size=batch_size)
+    Xt = rng.uniform(0, 1, (500, 2))
+    np.testing.assert_allclose(d.predict(Xt), s.predict(Xt), atol=1e-12)
+    assert s.n_cells == s.n_touched == d.n_touched
+    assert s.n_cells < d.n_cells
+
+
+def test_sparse_costs_only_touched():
+    m = AlbusCMAC(0.001, 10, 0, 100, memory="sparse")  # 10^5 levels
+    assert m.n_cells == 0
+    m.partial_fit(np.array([[3.0], [50.0]]), np.array([1.0, 2.0]))
+    assert m.n_cells == m.n_touched == 20
+    assert m.memory.data.shape[0] < 5000
+
+
+def test_hashed_reports_collisions():
+    rng = np.random.default_rng(4)
+    X = rng.uniform(0, 1, 2000)
+    m = AlbusCMAC(0.001, 8, 0, 1, memory="hashed", table_size=512)
+    m.fit(X, np.sin(6 * X), epochs=2)
+    assert isinstance(m.memory, HashedMemory)
+    assert m.n_cells == 512
+    assert m.n_touched > 512
+    assert m.collisions >= m.n_touched - 512  # pigeonhole
+    big = AlbusCMAC(0.001, 8, 0, 1, memory="hashed", table_size=10**7)
+    big.fit(X, np.sin(6 * X), epochs=1)
+    assert big.collisions < m.collisions
+
+
+def test_memory_classes_reject_bad_ids():
+    s = SparseMemory(10, 1)
+    with pytest.raises(ValueError):
+        s.rows(np.array([10]))
+    with pytest.raises(ValueError):
+        HashedMemory(10, 1, table_size=0)
+
+
+def test_metrics():
+    y = np.array([1.0, -2.0, 2.0])
+    p = np.array([1.5, -2.0, 1.0])
+    assert tae(y, p) == pytest.approx(1.5)
+    assert rmse(y, p) == pytest.approx(np.sqrt((0.25 + 1) / 3))
+    assert e_square is relative_rms_error
+    assert e_square(y, p) == pytest.approx(np.sqrt(1.25 / 9))
+    with pytest.raises(ValueError):
+        e_square(np.zeros(3), p)
+    with pytest.raises(ValueError):
+        rmse(y, p[:2])

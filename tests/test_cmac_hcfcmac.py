@@ -1,0 +1,188 @@
+"""HCFCMAC clustering (eqs 4.8-4.15) and learning (4.20-4.31), FuzzyCMAC gradients (4.4-4.7)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from thesis_lib.cmac import HCFCMAC, FuzzyCMAC, cluster_1d, rmse
+
+
+def brute_force_merges(x, y, n_clusters, phi, low, high):
+    """O(M^2) reference: rescan every adjacent pair each step, merge the first cheapest."""
+    y = np.asarray(y, float).reshape(len(x), -1)
+    yr = np.ptp(y, axis=0)
+    yr = np.where(yr > 0, yr, 1.0)
+    yn = y / yr
+    k = y.shape[1]
+    u = np.unique(x)
+    D = high - low
+    clusters = []  # [first id, count, sum (list), lo, hi]
+    for i, val in enumerate(u):
+        sel = x == val
+        clusters.append([i, float(sel.sum()), yn[sel].sum(axis=0), (val - low) / D, (val - low) / D])
+    merges = []
+
+    def cost(a, b):
+        va, vb = a[2] / a[1], b[2] / b[1]
+        dv = abs(va[0] - vb[0]) if k == 1 else math.sqrt(float(((va - vb) ** 2).sum())) / math.sqrt(k)
+        return phi * dv + (1 - phi) * abs((a[3] + a[4]) / 2 - (b[3] + b[4]) / 2)
+
+    while len(clusters) > n_clusters:
+        costs = [cost(clusters[i], clusters[i + 1]) for i in range(len(clusters) - 1)]
+        i = int(np.argmin(costs))
+        a, b = clusters[i], clusters[i + 1]
+        merges.append((a[0], b[0]))
+        a[1] += b[1]
+        a[2] = a[2] + b[2]
+        a[4] = b[4]
+        del clusters[i + 1]
+    return merges
+
+
+@given(st.integers(0, 10**6), st.integers(2, 6), st.sampled_from([0.0, 0.3, 0.5, 1.0]), st.integers(1, 2),
+       st.booleans())
+def test_merge_order_equals_brute_force(seed, m_hat, phi, k, integer_data):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(m_hat, 25))
+    if integer_data:  # many ties and repeated inputs
+        x = rng.integers(0, 12, n).astype(float)
+        y = rng.integers(-2, 3, (n, k)).astype(float)
+    else:
+        x = rng.uniform(0, 10, n)
+        y = rng.normal(size=(n, k))
+    if np.unique(x).size < m_hat:
+        return
+    res = cluster_1d(x, y, m_hat, phi, 0.0, 12.0)
+    assert [(a, b) for a, b, _ in res.history] == brute_force_merges(x, y, m_hat, phi, 0.0, 12.0)
+
+
+@given(st.integers(0, 10**6), st.integers(2, 10), st.floats(0, 1))
+def test_exactly_m_hat_contiguous_clusters_covering_domain(seed, m_hat, phi):
+    rng = np.random.default_rng(seed)
+    x = np.round(rng.uniform(-3, 3, 60), 2)
+    y = np.sin(2 * x) + 0.1 * rng.normal(size=60)
+    res = cluster_1d(x, y, m_hat, phi, -3.0, 3.0)
+    assert res.centroids.size == m_hat
+    b = res.boundaries
+    assert b[0] == -3.0 and b[-1] == 3.0 and np.all(np.diff(b) > 0)  # M̂ intervals tiling the domain
+    # contiguity: labels of sorted distinct values are non-decreasing and use all M̂ labels
+    assert np.all(np.diff(res.labels) >= 0) and set(res.labels.tolist()) == set(range(m_hat))
+    # every member lies in its own interval; centroid = midpoint of members (corrected eq 4.11)
+    for m in range(m_hat):
+        mem = res.distinct[res.labels == m]
+        assert b[m] <= mem.min() and mem.max() <= b[m + 1]
+        assert res.centroids[m] == pytest.approx((mem.min() + mem.max()) / 2)
+        sel = np.isin(x, mem)
+        assert res.values[m, 0] == pytest.approx(y[sel].mean())  # eq 4.10
+        assert res.counts[m] == sel.sum()
+    assert res.counts.sum() == 60
+
+
+def test_clustering_allocates_cells_where_output_varies():
+    x = np.linspace(0, 1, 400)
+    y = np.where(x < 0.5, 0.0, np.sin(40 * x))  # flat left half, wiggly right half
+    res = cluster_1d(x, y, 20, phi=0.9, low=0.0, high=1.0)
+    assert (res.centroids > 0.5).sum() >= 15
+
+
+def test_partition_replay():
+    x = np.arange(8.0)
+    res = cluster_1d(x, x**2, 3, 0.5, 0, 7)
+    assert np.unique(res.partition_after(0)).size == 8
+    assert np.unique(res.partition_after(len(res.history))).size == 3
+
+
+def fd_check(model, x, y, ids, G, layout_cols, h=1e-6):
+    data = model.memory.data
+    rows = model.memory.rows(ids, insert=True)
+    for r_i, r in enumerate(rows):
+        for col in layout_cols:
+            old = data[r, col]
+            data[r, col] = old + h
+            ep = 0.5 * np.sum((y - model.predict(x)) ** 2)
+            data[r, col] = old - h
+            em = 0.5 * np.sum((y - model.predict(x)) ** 2)
+            data[r, col] = old
+            assert G[r_i, col] == pytest.approx((ep - em) / (2 * h), rel=1e-4, abs=1e-7)
+
+
+@pytest.mark.parametrize("dims,k", [(1, 1), (2, 1), (2, 2)])
+def test_hcfcmac_gradients_equal_finite_differences(dims, k):
+    rng = np.random.default_rng(dims * 10 + k)
+    X = rng.uniform(-1, 1, (80, dims))
+    Y = np.c_[[np.sin(2 * X.sum(1)) * (i + 1) for i in range(k)]].T
+    h = HCFCMAC(5, -1, 1, dims=dims, n_outputs=k, neighbourhood=0.6, memory="sparse")
+    h.fit(X, Y, epochs=2, lr=0.3)  # non-trivial w^m, w^σ
+    h.memory.data[: h.memory.n_cells, h.layout["w_sigma"]] = rng.uniform(0.5, 2, (h.memory.n_cells, 1))
+    x = rng.uniform(-0.9, 0.9, (1, dims))
+    y = rng.normal(size=(1, k))
+    ids, G = h.gradients(x, y)
+    assert len(ids) >= 2
+    fd_check(h, x, y if k > 1 else y[:, 0], ids, G, range(h.row_width))
+
+
+def test_fuzzy_gradients_equal_finite_differences():
+    rng = np.random.default_rng(5)
+    f = FuzzyCMAC(4, -1, 1, dims=2, n_outputs=2)
+    f.consequents = rng.normal(size=f.consequents.shape)
+    x = np.array([[0.3, -0.2]])
+    y = np.array([[0.5, -1.0]])
+    g = f.gradients(x, y)
+    hstep = 1e-6
+    for name in ("consequents", "centres", "widths"):
+        arr = getattr(f, name)
+        for idx in [tuple(rng.integers(0, s) for s in arr.shape) for _ in range(12)]:
+            old = arr[idx]
+            arr[idx] = old + hstep
+            ep = f.loss(x, y)
+            arr[idx] = old - hstep
+            em = f.loss(x, y)
+            arr[idx] = old
+            assert g[name][idx] == pytest.approx((ep - em) / (2 * hstep), rel=1e-4, abs=1e-8)
+
+
+def test_hcfcmac_sparse_equals_dense_and_online():
+    rng = np.random.default_rng(6)
+    X = rng.uniform(0, 1, (150, 2))
+    y = np.sin(4 * X[:, 0]) * X[:, 1]
+    d = HCFCMAC(6, 0, 1, dims=2, lr_rf=0.01)
+    s = HCFCMAC(6, 0, 1, dims=2, lr_rf=0.01, memory="sparse")
+    d.fit(X, y, epochs=3, lr=0.4)
+    s.fit(X, y, epochs=3, lr=0.4)
+    Xt = rng.uniform(0, 1, (300, 2))
+    np.testing.assert_allclose(d.predict(Xt), s.predict(Xt), atol=1e-12)
+    assert s.n_cells == s.n_touched <= d.n_cells == 36
+    # online learning after the quantisation is built reduces the error on the streamed data
+    o = HCFCMAC(6, 0, 1, dims=2, memory="sparse").fit_quantisation(X[:50], y[:50])
+    before = rmse(y, o.predict(X))
+    for _ in range(5):
+        for i in range(150):
+            o.partial_fit(X[i], y[i], lr=0.4)
+    assert rmse(y, o.predict(X)) < 0.5 * before
+
+
+def test_hcfcmac_learns_1d_and_special_cases():
+    x = np.linspace(-np.pi, np.pi, 200)
+    y = np.sin(x) + np.cos(x)
+    h = HCFCMAC(20, -np.pi, np.pi, neighbourhood=0.2).fit(x, y, epochs=20, lr=0.5)
+    assert rmse(y, h.predict(x)) < 0.05
+    # with a tiny neighbourhood only the winner cell is active: output = its w^m (lookup, eq 4.26)
+    w = HCFCMAC(8, 0, 1, neighbourhood=1e-6).fit(x / 7 + 0.5, y, epochs=1, lr=0.5)
+    ids, mask = w.active(np.array([0.3]))
+    assert mask.sum() == 1
+    assert w.predict(np.array([0.3]))[0] == pytest.approx(w.memory.read(ids[0][mask[0]])[0, 0])
+
+
+def test_batch_mode_learns():
+    rng = np.random.default_rng(7)
+    x = rng.uniform(0, 1, 300)
+    y = x**2
+    h = HCFCMAC(10, 0, 1).fit(x, y, epochs=60, lr=0.8, batch_size=None)
+    assert rmse(y, h.predict(x)) < 0.03
+    f = FuzzyCMAC(10, 0, 1).fit(x, y, epochs=60, lr=0.8, batch_size=None)
+    assert rmse(y, f.predict(x)) < 0.2

@@ -1,0 +1,95 @@
+"""Every invalid input raises a clear error (ValueError/TypeError)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FuzzyCMAC, cluster_1d, memory_size
+
+
+@pytest.mark.parametrize("kwargs", [
+    dict(quant_step=0.0, n_layers=3), dict(quant_step=-0.1, n_layers=3), dict(quant_step=0.1, n_layers=0),
+    dict(quant_step=0.1, n_layers=2.5), dict(quant_step=0.1, n_layers=3, low=1.0, high=1.0),
+    dict(quant_step=0.1, n_layers=3, low=np.nan), dict(quant_step=0.1, n_layers=3, memory="tape"),
+    dict(quant_step=0.1, n_layers=3, memory="hashed"), dict(quant_step=[0.1, 0.2, 0.3], n_layers=3, dims=2),
+    dict(quant_step=1e-9, n_layers=3, low=0, high=1e3, dims=3),
+])
+def test_albus_bad_construction(kwargs):
+    with pytest.raises((ValueError, TypeError)):
+        AlbusCMAC(**kwargs)
+
+
+def test_albus_bad_calls():
+    m = AlbusCMAC(0.1, 3, 0, 1)
+    with pytest.raises(ValueError, match="outside the domain"):
+        m.predict(np.array([1.5]))
+    with pytest.raises(ValueError, match="lr"):
+        m.fit(np.array([0.5]), np.array([1.0]), lr=0.0)
+    with pytest.raises(ValueError, match="lr"):
+        m.partial_fit(0.5, 1.0, lr=np.inf)
+    with pytest.raises(ValueError):
+        m.fit(np.array([0.5, 0.6]), np.array([1.0]))  # shape mismatch
+    with pytest.raises(ValueError):
+        m.fit(np.array([0.5]), np.array([np.nan]))
+    with pytest.raises(ValueError):
+        m.predict(np.zeros((3, 2)))
+    with pytest.raises(TypeError):
+        m.fit(np.array([0.5]), np.array([1.0]), epochs=1.5)
+    c = AlbusCMAC(0.1, 3, 0, 1, clip=True)
+    assert np.isfinite(c.predict(np.array([-3.0, 7.0]))).all()
+    with pytest.raises(TypeError):
+        AlbusCMAC(0.1, 3, 0, 1, clip="yes")
+
+
+def test_memory_size_bad():
+    with pytest.raises(ValueError):
+        memory_size(0.5, 10, 0, 1)  # narrower than one cell
+    with pytest.raises(ValueError):
+        memory_size(0.1, 3, 2, 1)
+
+
+def test_fuzzy_bad():
+    with pytest.raises((ValueError, TypeError)):
+        FuzzyCMAC(1, 0, 1)
+    with pytest.raises(ValueError):
+        FuzzyCMAC(5, 0, 1, width=0)
+    with pytest.raises(ValueError):
+        FuzzyCMAC(5, 0, 1, lr_rf=-1)
+    f = FuzzyCMAC(5, 0, 1)
+    with pytest.raises(ValueError):
+        f.predict(np.array([2.0]))
+    with pytest.raises(ValueError):
+        f.fit(np.array([0.5]), np.array([1.0]), lr=-0.1)
+
+
+def test_hcfcmac_bad():
+    with pytest.raises(ValueError, match="n_clusters"):
+        HCFCMAC(1, 0, 1)
+    with pytest.raises(ValueError, match="phi"):
+        HCFCMAC(4, 0, 1, phi=1.5)
+    with pytest.raises(ValueError, match="phi"):
+        HCFCMAC(4, 0, 1, phi=-0.1)
+    with pytest.raises(ValueError):
+        HCFCMAC(4, 0, 1, neighbourhood=0)
+    with pytest.raises(ValueError):
+        HCFCMAC(4, 0, 1, memory="hashed")
+    h = HCFCMAC(4, 0, 1)
+    with pytest.raises(RuntimeError):
+        h.predict(np.array([0.5]))
+    with pytest.raises(RuntimeError):
+        h.partial_fit(0.5, 1.0)
+    with pytest.raises(ValueError, match="distinct"):
+        h.fit(np.array([0.1, 0.1, 0.2]), np.array([1.0, 2.0, 3.0]))
+    x = np.linspace(0, 1, 20)
+    h.fit(x, x**2)
+    with pytest.raises(ValueError, match="outside the domain"):
+        h.predict(np.array([1.2]))
+    with pytest.raises(ValueError):
+        h.fit(x, x**2, lr=0)
+    with pytest.raises(ValueError, match="phi"):
+        cluster_1d(x, x, 3, phi=2.0)
+    with pytest.raises(ValueError):
+        cluster_1d(x, x, 3, low=0.5, high=1.0)  # data outside the domain
+    with pytest.raises(ValueError):
+        h.set_centroids([np.array([0.5, 0.2])])
