@@ -12,34 +12,40 @@ from thesis_lib.experiments import register
 @register("fig2.x_timeline", kind="figure", chapter=2,
           title="Timeline of the milestones reviewed in Chapter 2 (companion figure)")
 def timeline(seeds=None) -> Figure:
-    """Milestones by year (coloured by thesis section) above a histogram of reference years."""
+    """Milestones by year (coloured by topic) above a histogram of reference years."""
     milestones = [m for m in bibliography.load_milestones() if m.get("year") is not None]
     years = np.array([r["year"] for r in bibliography.load_references() if r.get("year") is not None])
     if not milestones or years.size == 0:
         raise ValueError("timeline needs milestones with years and references with years")
-    fig, (ax, axh) = plotting.subplots(2, 1, figsize=(9.5, 6.8), sharex=True,
-                                       gridspec_kw={"height_ratios": [3.2, 1]})
-    sections = sorted({str(m.get("section", "")) for m in milestones})
+    milestones.sort(key=lambda m: (m["year"], m["event"]))
+    n = len(milestones)
+    fig, (ax, axh) = plotting.subplots(2, 1, figsize=(10, 2.2 + 0.24 * n), sharex=True,
+                                       gridspec_kw={"height_ratios": [0.24 * n, 1.6]})
+    topics = sorted({str(m.get("topic") or "other") for m in milestones})
     cmap = plotting.plt.get_cmap("tab10")
-    colour = {s: cmap(i % 10) for i, s in enumerate(sections)}
-    milestones.sort(key=lambda m: m["year"])
-    levels = np.tile([1, -1, 2, -2, 3, -3], len(milestones) // 6 + 1)[: len(milestones)] * 0.9
-    for m, lev in zip(milestones, levels):
-        c = colour[str(m.get("section", ""))]
-        ax.vlines(m["year"], 0, lev, color=c, lw=0.8)
-        ax.plot(m["year"], 0, "o", color=c, ms=4)
-        label = f"{m['year']}: {m['event']}"
-        ax.annotate(label if len(label) < 46 else label[:44] + "…", (m["year"], lev), fontsize=6.5,
-                    ha="center", va="bottom" if lev > 0 else "top", color="0.15")
-    ax.axhline(0, color="0.3", lw=0.8)
-    ax.set_ylim(-3.6, 3.8)
+    colour = {t: cmap(i % 10) for i, t in enumerate(topics)}
+    x_min = max(int(years.min()) // 10 * 10 - 5, 1900)  # earlier milestones are drawn at the left edge
+    x_max = max(int(years.max()), max(m["year"] for m in milestones)) + 2
+    for row, m in enumerate(milestones):
+        y = n - 1 - row
+        c = colour[str(m.get("topic") or "other")]
+        x = max(m["year"], x_min)
+        ax.plot(x, y, "<" if m["year"] < x_min else "o", color=c, ms=5)
+        label = f"{m['year']}  {m['event']}"
+        label = label if len(label) <= 70 else label[:68] + "…"
+        right = x > (x_min + x_max) / 2 + 15
+        ax.text(x + (-1 if right else 1), y, label, fontsize=7, va="center", ha="right" if right else "left",
+                color="0.15")
+    ax.set_ylim(-1, n)
     ax.set_yticks([])
-    ax.grid(False)
-    handles = [plotting.plt.Line2D([], [], marker="o", ls="", color=colour[s], label=f"§{s}") for s in sections]
-    ax.legend(handles=handles, loc="upper left", ncol=min(len(sections), 4), fontsize=7)
-    ax.set_title("Milestones reviewed in Chapter 2")
-    bins = np.arange(int(years.min()) // 5 * 5, int(years.max()) // 5 * 5 + 10, 5)
-    axh.hist(years, bins=bins, color="0.55", edgecolor="white")
+    ax.grid(axis="y", visible=False)
+    handles = [plotting.plt.Line2D([], [], marker="o", ls="", color=colour[t], label=t.replace("_", " / "))
+               for t in topics]
+    ax.legend(handles=handles, loc="upper right", fontsize=7, frameon=True)
+    ax.set_title("Milestones reviewed in Chapter 2 (◀ = before the axis starts)")
+    bins = np.arange(x_min // 5 * 5, x_max // 5 * 5 + 10, 5)
+    axh.hist(np.clip(years, x_min, None), bins=bins, color="0.55", edgecolor="white")
+    axh.set_xlim(x_min, x_max)
     axh.set_xlabel("year")
     axh.set_ylabel("references\nper 5 years")
     plotting.stamp(fig)
