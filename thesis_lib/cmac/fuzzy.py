@@ -143,7 +143,30 @@ class FuzzyCMAC:
         return 0.5 * float(np.sum((np.reshape(y, np.shape(yy)) - yy) ** 2))
 
     # -------------------------------------------------------------- learning
+    def _step_one(self, x: np.ndarray, y: np.ndarray, lr: float) -> np.ndarray:
+        """One online gradient step for a single sample (same rules as ``_step``); returns the error."""
+        diff = x - self.centres  # (C, dims)
+        z = diff / self.widths
+        logit = -(z * z).sum(axis=1)
+        p = np.exp(logit - logit.max())
+        p /= p.sum()
+        xa = np.concatenate([[1.0], x])
+        F = np.tensordot(xa, self.consequents, axes=(0, 1))  # (C, k)
+        yy = p @ F
+        e = y - yy
+        self._touched |= p > 1e-3
+        if self.lr_rf > 0:
+            common = p * ((F - yy) @ e)
+            cd = (2 * self.lr_rf) * common[:, None] * diff / self.widths**2
+            self.widths = np.maximum(self.widths + cd * diff / self.widths, SIGMA_MIN)
+            self.centres = self.centres + cd
+        self.consequents += lr * (p[:, None, None] * xa[None, :, None] * e[None, None, :])
+        return e
+
     def _step(self, X: np.ndarray, Y: np.ndarray, lr: float) -> None:
+        if X.shape[0] == 1:
+            self._step_one(X[0], Y[0], lr)
+            return
         p, F, yy, Xa = self._forward(X)
         E = Y - yy  # (n, k)
         n = X.shape[0]

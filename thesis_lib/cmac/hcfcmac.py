@@ -271,6 +271,7 @@ class HCFCMAC:
         self.layout = {"w_m": slice(0, k), "w_sigma": slice(k, k + 1), "centre": slice(k + 1, k + 1 + J),
                        "width": slice(k + 1 + J, k + 1 + 2 * J)}
         self.row_width = k + 1 + 2 * J
+        self.n_virtual = int(np.prod(np.array(self.n_clusters, dtype=object)))
         self.clusterings: list[Clustering1D] | None = None
         self.centroids: list[np.ndarray] | None = None
         self.memory: CellMemory | None = None
@@ -481,14 +482,35 @@ class HCFCMAC:
         return errs[:, 0] if (was_1d and self.n_outputs == 1) else errs
 
     def _online(self, X, Y, rows, mask, order, lrv) -> np.ndarray:
+        """Per-sample gradient steps (the same rules as ``_grads``, specialised for one sample)."""
         data = self.memory.data
+        k, J = self.n_outputs, self.dims
+        c0, c1 = k + 1, k + 1 + J
+        lr, lr_rf = float(lrv[0]), float(self.lr_rf)
+        floor = 1e-6 * (self.high - self.low)
+        wmin = self.W_SIGMA_MIN
         errs = np.empty_like(Y)
         for s in order:
             r = rows[s][mask[s]]
-            G, E = self._grads(X[s : s + 1], Y[s : s + 1], data[r][None], np.ones((1, r.size), bool))
-            data[r] -= lrv * G[0]
-            self._clamp(r)
-            errs[s] = E[0]
+            P = data[r]
+            wm, ws = P[:, :k], P[:, k]
+            m, sg = P[:, c0:c1], P[:, c1:]
+            diff = X[s] - m
+            z = diff / sg
+            logit = np.log(ws) - (z * z).sum(axis=1)
+            q = np.exp(logit - logit.max())
+            q /= q.sum()
+            yhat = q @ wm
+            e = Y[s] - yhat
+            common = q * ((wm - yhat) @ e)
+            P[:, :k] += lr * q[:, None] * e
+            P[:, k] = np.maximum(ws + lr * common / ws, wmin)
+            if lr_rf > 0:
+                cd = (2 * lr_rf) * common[:, None] * diff / (sg * sg)
+                P[:, c1:] = np.maximum(sg + cd * diff / sg, floor)
+                P[:, c0:c1] = m + cd
+            data[r] = P
+            errs[s] = e
         return errs
 
     def fit(self, X, y, epochs: int = 1, lr: float = 0.5, batch_size: int | None = 1,

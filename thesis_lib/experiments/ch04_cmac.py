@@ -1,0 +1,528 @@
+"""Chapter 4, §4.1–4.5: Table 4.1, Figs 4.3–4.10 and the companion extras (memory to reach a target
+error, learning-rate range). The notebook ``book/ch04_fuzzy_cmac_hcfcmac.ipynb`` calls these functions.
+
+Choices where the thesis is silent (also stated in the notebook and the errata file):
+
+* SIN (eq 4.35) is trained on [0, 2π]; the printed domain [0, 1] cannot give N_c = 434.
+* "Totally trained" (§4.4): the vectorised epoch-averaged rule for ``TABLE41_EPOCHS`` epochs, β = 1.
+* E_square (4.37) is evaluated on the 100 training samples (as the sum in 4.37 runs over them) and, in
+  addition, on 1000 fresh test points (generalisation).
+* §4.5: 200 uniformly random training samples (1-D) / 400 (2-D), 20 online iterations (one pass over
+  the data each), eq 4.41 read as ``sin(πx1)·sin(πx2)``; budgets are matched in adjustable numbers.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from thesis_lib import config, plotting
+from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FuzzyCMAC, cluster_1d, e_square, memory_size, rmse, tae
+from thesis_lib.experiments import register
+
+TWO_PI = 2 * np.pi
+
+
+# ---------------------------------------------------------------------------------------------
+# targets
+# ---------------------------------------------------------------------------------------------
+def fsin(X: np.ndarray) -> np.ndarray:
+    """Eq 4.36: FSIN(x1, x2) = sin²(2πx1 + 1)·sin²(2πx2 − 1) on [0, 1]²."""
+    X = np.atleast_2d(X)
+    return np.sin(2 * np.pi * X[:, 0] + 1) ** 2 * np.sin(2 * np.pi * X[:, 1] - 1) ** 2
+
+
+def sin_cos(X: np.ndarray) -> np.ndarray:
+    """Eq 4.38: y = sin x + cos x on [−π, π]."""
+    x = np.asarray(X, dtype=float).reshape(-1)
+    return np.sin(x) + np.cos(x)
+
+
+def sine_2d(X: np.ndarray) -> np.ndarray:
+    """Eq 4.41 as read here: y = sin(πx1)·sin(πx2) on [−1, 1]² (the printed 'sin(x1, x2)' is garbled)."""
+    X = np.atleast_2d(X)
+    return np.sin(np.pi * X[:, 0]) * np.sin(np.pi * X[:, 1])
+
+
+TABLE41 = {
+    "SIN": dict(quant_step=0.0148, n_layers=15, low=0.0, high=TWO_PI, dims=1, f=lambda X: np.sin(X[:, 0])),
+    "FSIN": dict(quant_step=0.00247, n_layers=41, low=0.0, high=1.0, dims=2, f=fsin),
+}
+TABLE41_EPOCHS = config.pick(quick=150, full=400)
+
+
+# ---------------------------------------------------------------------------------------------
+# Table 4.1, Figs 4.5 / 4.6
+# ---------------------------------------------------------------------------------------------
+def run_table41(seeds: Sequence[int], n_train: int = 100, epochs: int | None = None, lr: float = 1.0,
+                n_test: int = 1000, keep_models: bool = False):
+    """Train the two Table 4.1 CMACs on ``n_train`` random samples for every seed.
+
+    Returns a DataFrame (function, seed, E_square_train, E_square_test, N_c_formula, n_virtual,
+    n_touched, seconds) and, if ``keep_models``, a dict {(function, seed): (model, X, y, curve)}.
+    """
+    epochs = TABLE41_EPOCHS if epochs is None else epochs
+    rows, models = [], {}
+    for name, spec in TABLE41.items():
+        f = spec["f"]
+        for seed in seeds:
+            rng = np.random.default_rng(seed)
+            X = rng.uniform(spec["low"], spec["high"], (n_train, spec["dims"]))
+            y = f(X)
+            Xt = rng.uniform(spec["low"], spec["high"], (n_test, spec["dims"]))
+            yt = f(Xt)
+            m = AlbusCMAC(spec["quant_step"], spec["n_layers"], spec["low"], spec["high"], dims=spec["dims"])
+            curve: list[float] = []
+            every = max(1, epochs // 50)
+
+            def cb(ep, model, X=X, y=y, curve=curve, every=every):
+                if ep % every == 0 or ep == epochs - 1:
+                    curve.append((ep + 1, e_square(y, model.predict(X))))
+
+            t0 = time.perf_counter()
+            m.fit(X, y, epochs=epochs, lr=lr, callback=cb)
+            dt = time.perf_counter() - t0
+            rows.append(dict(function=name, seed=seed, E_square_train=100 * e_square(y, m.predict(X)),
+                             E_square_test=100 * e_square(yt, m.predict(Xt)),
+                             N_c_formula=memory_size(spec["quant_step"], spec["n_layers"], spec["low"],
+                                                     spec["high"], spec["dims"]),
+                             n_virtual=m.n_virtual, n_touched=m.n_touched, seconds=dt))
+            if keep_models:
+                models[(name, seed)] = (m, X, y, curve)
+    df = pd.DataFrame(rows)
+    return (df, models) if keep_models else df
+
+
+def summarise_table41(df: pd.DataFrame) -> pd.DataFrame:
+    """Mean ± std over seeds per function, next to the structural parameters."""
+    g = df.groupby("function", sort=False)
+    out = pd.DataFrame({
+        "Δq": [TABLE41[k]["quant_step"] for k in g.groups],
+        "N_l": [TABLE41[k]["n_layers"] for k in g.groups],
+        "E_square train % (mean)": g["E_square_train"].mean().values,
+        "E_square train % (std)": g["E_square_train"].std(ddof=1).values,
+        "E_square test % (mean)": g["E_square_test"].mean().values,
+        "E_square test % (std)": g["E_square_test"].std(ddof=1).values,
+        "N_c (eqs 4.32–4.34)": g["N_c_formula"].first().values,
+        "cells allocated": g["n_virtual"].first().values,
+        "cells touched (mean)": g["n_touched"].mean().values,
+        "seeds": g.size().values,
+    }, index=list(g.groups))
+    out.index.name = "function"
+    return out
+
+
+@register("tab4.1", kind="table", chapter=4, title="Required memory and E_square, 1-D vs 2-D CMAC")
+def tab4_1(seeds=None) -> pd.DataFrame:
+    seeds = config.seeds(quick=3, full=10) if seeds is None else seeds
+    return summarise_table41(run_table41(seeds))
+
+
+def _fig_sin_fsin(name: str, seeds, results=None) -> Figure:
+    seeds = config.seeds(quick=3, full=10) if seeds is None else list(seeds)
+    df, models = run_table41(seeds, keep_models=True) if results is None else results
+    m, X, y, _ = models[(name, seeds[0])]
+    if name == "SIN":
+        fig, axes = plotting.subplots(1, 2, figsize=(9, 3.4))
+        xs = np.linspace(0, TWO_PI, 1000)
+        axes[0].plot(xs, np.sin(xs), label="sin x (target)", color="0.3")
+        axes[0].plot(xs, m.predict(xs), label="CMAC", color=plotting.MODEL_COLORS["CMAC"], lw=1)
+        axes[0].plot(X[:, 0], y, ".", ms=4, color="k", label="training samples")
+        axes[0].set(xlabel="x (rad)", ylabel="y", title=f"SIN, Δq=0.0148, N_l=15 (seed {seeds[0]})")
+        axes[0].legend()
+    else:
+        fig, axes = plotting.subplots(1, 3, figsize=(12, 3.4))
+        g = np.linspace(0, 1, 120)
+        G1, G2 = np.meshgrid(g, g, indexing="ij")
+        P = np.c_[G1.ravel(), G2.ravel()]
+        for ax, Z, t in ((axes[0], fsin(P), "FSIN target (eq 4.36)"), (axes[1], m.predict(P), "CMAC output")):
+            im = ax.pcolormesh(G1, G2, Z.reshape(G1.shape), shading="auto", vmin=0, vmax=1, cmap="viridis")
+            ax.set(xlabel="x1 (-)", ylabel="x2 (-)", title=t)
+        axes[1].plot(X[:, 0], X[:, 1], "w.", ms=3)
+        fig.colorbar(im, ax=axes[:2], label="y (-)")
+    ax = axes[-1]
+    for s in seeds:
+        curve = np.array(models[(name, s)][3])
+        ax.semilogy(curve[:, 0], 100 * curve[:, 1], color=plotting.MODEL_COLORS["CMAC"], alpha=0.4, lw=1)
+    ax.set(xlabel="epoch", ylabel="E_square on training set (%)", title="eq 4.37 per epoch, all seeds")
+    sub = df[df.function == name]
+    ax.axhline(sub.E_square_test.mean(), ls="--", color="0.4", lw=1,
+               label=f"test-set E_square {sub.E_square_test.mean():.2g} %")
+    ax.legend()
+    plotting.stamp(fig, seeds=seeds)
+    return fig
+
+
+@register("fig4.5", kind="figure", chapter=4, title="SIN: target, CMAC approximation and E_square")
+def fig4_5(seeds=None, results=None) -> Figure:
+    """``results``: the ``(df, models)`` pair of ``run_table41(..., keep_models=True)`` to reuse."""
+    return _fig_sin_fsin("SIN", seeds, results)
+
+
+@register("fig4.6", kind="figure", chapter=4, title="FSIN: target, CMAC approximation and E_square")
+def fig4_6(seeds=None, results=None) -> Figure:
+    return _fig_sin_fsin("FSIN", seeds, results)
+
+
+# ---------------------------------------------------------------------------------------------
+# Figs 4.3 / 4.4: the clustered memory
+# ---------------------------------------------------------------------------------------------
+def surface_43(X: np.ndarray) -> np.ndarray:
+    """Target surface for Fig 4.3: steep in x1 near 0.6 and in x2 near 0.3, flat elsewhere."""
+    X = np.atleast_2d(X)
+    return np.tanh(8 * (X[:, 0] - 0.6)) + np.tanh(8 * (X[:, 1] - 0.3))
+
+
+@register("fig4.3", kind="figure", chapter=4, title="Uniform CMAC memory vs hierarchically clustered memory")
+def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_train: int = 2000) -> Figure:
+    seed = 0 if seeds is None else list(seeds)[0]
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(0, 1, (n_train, 2))
+    y = surface_43(X)
+    hc = HCFCMAC(n_cells, 0, 1, dims=2, phi=phi).fit_quantisation(X, y)
+    g = np.linspace(0, 1, 150)
+    G1, G2 = np.meshgrid(g, g, indexing="ij")
+    Z = surface_43(np.c_[G1.ravel(), G2.ravel()]).reshape(G1.shape)
+    fig, axes = plotting.subplots(1, 2, figsize=(9, 4))
+    uni = np.linspace(0, 1, n_cells + 1)
+    for ax, (b1, b2), title in ((axes[0], (uni, uni), f"(a) uniform: {n_cells}×{n_cells} cells"),
+                                (axes[1], (hc.boundaries[0], hc.boundaries[1]),
+                                 f"(b) hierarchically clustered: {n_cells}×{n_cells} cells, φ1={phi}")):
+        im = ax.pcolormesh(G1, G2, Z, shading="auto", cmap="coolwarm")
+        for b in b1:
+            ax.axvline(b, color="k", lw=0.8)
+        for b in b2:
+            ax.axhline(b, color="k", lw=0.8)
+        ax.set(xlabel="x1 (-)", ylabel="x2 (-)", title=title, xlim=(0, 1), ylim=(0, 1))
+    fig.colorbar(im, ax=axes, label="target y (-)")
+    plotting.stamp(fig, seeds=[seed], extra=f"n_train={n_train}")
+    return fig
+
+
+@register("fig4.4", kind="figure", chapter=4, title="Hierarchical clustering of one input dimension, M̂ = 6")
+def fig4_4(seeds=None, n: int = 24, m_hat: int = 6, phi: float = 0.5) -> Figure:
+    seed = 0 if seeds is None else list(seeds)[0]
+    rng = np.random.default_rng(seed)
+    x = np.sort(np.round(rng.uniform(0, 1, n), 2))
+    y = np.sin(3 * np.pi * x**2)
+    res = cluster_1d(x, y, m_hat, phi, 0.0, 1.0)
+    n_merge = len(res.history)
+    steps = sorted(set(np.linspace(0, n_merge, 7).round().astype(int).tolist()))
+    fig, (ax0, ax1) = plotting.subplots(1, 2, figsize=(10, 4), width_ratios=[1, 1.4])
+    ax0.plot(x, y, "o", ms=4, color="k")
+    for b in res.boundaries:
+        ax0.axvline(b, color="0.6", lw=0.8, ls="--")
+    ax0.plot(res.centroids, res.values[:, 0], "s", color=plotting.MODEL_COLORS["HCFCMAC"], ms=7,
+             label="final centroid R, value V")
+    ax0.set(xlabel="input x_j (-)", ylabel="output y (-)", title="training data and the 6 final clusters")
+    ax0.legend(loc="lower left")
+    cmap = plotting.plt.get_cmap("tab20")
+    for row, t in enumerate(steps):
+        lab = res.partition_after(t)
+        for ci, cid in enumerate(np.unique(lab)):
+            mem = res.distinct[lab == cid]
+            ax1.plot([mem.min(), mem.max()], [row, row], "-", lw=6, color=cmap(ci % 20), solid_capstyle="round")
+            ax1.plot([(mem.min() + mem.max()) / 2], [row], "|", color="k", ms=10)
+    ax1.set_yticks(range(len(steps)), [f"after {t} merges\n({res.distinct.size - t} clusters)" for t in steps])
+    ax1.invert_yaxis()
+    ax1.set(xlabel="input x_j (-)", title=f"merge process (eqs 4.12–4.14), φ1 = {phi}; | = centroid")
+    plotting.stamp(fig, seeds=[seed])
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# §4.5: CMAC vs FCMAC vs HCFCMAC
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Problem:
+    name: str
+    f: Callable[[np.ndarray], np.ndarray]
+    low: float
+    high: float
+    dims: int
+    n_train: int
+    n_test_per_dim: int
+
+
+PROBLEMS = {
+    "1d": Problem("sin x + cos x (eq 4.38)", sin_cos, -np.pi, np.pi, 1, 200, 1000),
+    "2d": Problem("sin(πx1)·sin(πx2) (eq 4.41, our reading)", sine_2d, -1.0, 1.0, 2, 400, 60),
+}
+
+#: size parameter per model giving comparable budgets of adjustable numbers (reported in budget_table)
+BUDGETS = {"1d": {"CMAC": 80, "FCMAC": 20, "HCFCMAC": 20}, "2d": {"CMAC": 400, "FCMAC": 8, "HCFCMAC": 8}}
+LR = {"CMAC": 0.5, "FCMAC": 0.5, "HCFCMAC": 0.5}
+LR_RF = 0.05
+CMAC_LAYERS = 4
+
+
+def cmac_for_budget(n_weights: int, prob: Problem, n_layers: int = CMAC_LAYERS) -> AlbusCMAC:
+    """The AlbusCMAC (N_l = n_layers) whose dense table is closest to ``n_weights`` cells."""
+    span = prob.high - prob.low
+    best, best_gap = None, np.inf
+    for levels in range(n_layers, 4000):
+        m = AlbusCMAC(span / levels, n_layers, prob.low, prob.high, dims=prob.dims)
+        gap = abs(m.n_virtual - n_weights)
+        if gap < best_gap:
+            best, best_gap = m, gap
+        if m.n_virtual > n_weights:
+            break
+    return best
+
+
+def make_model(kind: str, size: int, prob: Problem):
+    """Model ``kind`` with size parameter ``size`` (CMAC: cells; FCMAC/HCFCMAC: cells per dimension)."""
+    if kind == "CMAC":
+        return cmac_for_budget(size, prob)
+    if kind == "FCMAC":
+        return FuzzyCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF)
+    if kind == "HCFCMAC":
+        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, phi=0.5, neighbourhood=0.2)
+    if kind == "HC-uniform":
+        return HCFCMAC.uniform(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, neighbourhood=0.2)
+    raise ValueError(f"unknown model kind {kind!r}")
+
+
+def n_adjustable(model) -> int:
+    """Adjustable numbers stored by a model (weights, consequents, centres, widths)."""
+    if isinstance(model, AlbusCMAC):
+        return model.n_virtual * model.n_outputs
+    if isinstance(model, FuzzyCMAC):
+        return model.n_parameters
+    return model.n_virtual * model.row_width
+
+
+def n_cells_of(model) -> int:
+    return model.n_virtual if not isinstance(model, FuzzyCMAC) else model.n_cells
+
+
+def data_for(prob: Problem, seed: int):
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(prob.low, prob.high, (prob.n_train, prob.dims))
+    g = np.linspace(prob.low, prob.high, prob.n_test_per_dim)
+    Xt = np.stack([a.ravel() for a in np.meshgrid(*([g] * prob.dims), indexing="ij")], axis=1)
+    return X, prob.f(X), Xt, prob.f(Xt)
+
+
+def train_curve(kind: str, size: int, prob: Problem, seed: int, iterations: int = 20, lr: float | None = None):
+    """Online training for ``iterations`` passes; returns (model, DataFrame of errors per iteration)."""
+    X, y, Xt, yt = data_for(prob, seed)
+    m = make_model(kind, size, prob)
+    lr = LR.get(kind, LR["HCFCMAC"]) if lr is None else lr
+    recs = []
+
+    def cb(ep, model):
+        p = model.predict(X)
+        finite = bool(np.all(np.isfinite(p)))
+        rec = dict(iteration=ep + 1, TAE=tae(y, p) if finite else np.inf, RMSE=rmse(y, p) if finite else np.inf,
+                   RMSE_test=np.nan)
+        if ep == iterations - 1:  # the test grid is evaluated once, after the last iteration
+            pt = model.predict(Xt)
+            rec["RMSE_test"] = rmse(yt, pt) if np.all(np.isfinite(pt)) else np.inf
+        recs.append(rec)
+
+    with np.errstate(over="ignore", invalid="ignore"):
+        if isinstance(m, HCFCMAC):
+            m.fit_quantisation(X, y)
+        m.fit(X, y, epochs=iterations, lr=lr, batch_size=1, callback=cb)
+    df = pd.DataFrame(recs)
+    df["model"], df["seed"], df["size"] = kind, seed, size
+    df["cells"], df["adjustable"] = n_cells_of(m), n_adjustable(m)
+    return m, df
+
+
+def compare_models(key: str, seeds: Sequence[int], iterations: int = 20, models=("CMAC", "FCMAC", "HCFCMAC"),
+                   progress: bool = False) -> pd.DataFrame:
+    """Error curves of the three models on problem ``key`` ("1d" | "2d") for every seed."""
+    prob = PROBLEMS[key]
+    jobs = [(k, s) for k in models for s in seeds]
+    if progress:
+        from tqdm.auto import tqdm
+        jobs = tqdm(jobs, desc=f"§4.5 {key}")
+    return pd.concat([train_curve(k, BUDGETS[key][k], prob, s, iterations)[1] for k, s in jobs],
+                     ignore_index=True)
+
+
+def budget_table(key: str) -> pd.DataFrame:
+    prob = PROBLEMS[key]
+    rows = []
+    for k, size in BUDGETS[key].items():
+        m = make_model(k, size, prob)
+        desc = (f"Δq = {m.quant_step[0]:.4g}, N_l = {m.n_layers}" if k == "CMAC"
+                else f"{size} per dimension")
+        rows.append(dict(model=k, structure=desc, cells=n_cells_of(m), adjustable_numbers=n_adjustable(m),
+                         lr=LR[k], lr_receptive_fields=0.0 if k == "CMAC" else LR_RF))
+    return pd.DataFrame(rows).set_index("model")
+
+
+def _curve_fig(df: pd.DataFrame, metric: str, title: str, seeds) -> Figure:
+    fig, ax = plotting.subplots(figsize=(6.4, 3.8))
+    for k, sub in df.groupby("model", sort=False):
+        piv = sub.pivot(index="iteration", columns="seed", values=metric)
+        mu, lo, hi = piv.median(axis=1), piv.quantile(0.1, axis=1), piv.quantile(0.9, axis=1)
+        c = plotting.MODEL_COLORS.get(k, "0.3")
+        cells = int(sub.cells.iloc[0])
+        ax.plot(mu.index, mu.values, "-o", ms=3, color=c, label=f"{k} ({cells} cells, {int(sub.adjustable.iloc[0])} numbers)")
+        ax.fill_between(mu.index, lo.values, hi.values, color=c, alpha=0.2)
+    ax.set_yscale("log")
+    ax.set(xlabel="iteration (pass over the training set)", ylabel=f"{metric} on training set (-)", title=title)
+    ax.legend(fontsize=8)
+    plotting.stamp(fig, seeds=seeds, extra="median, band = 10–90 % over seeds")
+    return fig
+
+
+def _seeds(seeds):
+    return config.seeds(quick=3, full=10) if seeds is None else list(seeds)
+
+
+@register("fig4.7", kind="figure", chapter=4, title="1-D total absolute error per iteration")
+def fig4_7(seeds=None, df: pd.DataFrame | None = None) -> Figure:
+    seeds = _seeds(seeds)
+    df = compare_models("1d", seeds) if df is None else df
+    return _curve_fig(df, "TAE", "1-D: y = sin x + cos x, TAE (eq 4.39)", seeds)
+
+
+@register("fig4.8", kind="figure", chapter=4, title="1-D RMSE per iteration")
+def fig4_8(seeds=None, df: pd.DataFrame | None = None) -> Figure:
+    seeds = _seeds(seeds)
+    df = compare_models("1d", seeds) if df is None else df
+    return _curve_fig(df, "RMSE", "1-D: y = sin x + cos x, RMSE (eq 4.40)", seeds)
+
+
+@register("fig4.9", kind="figure", chapter=4, title="2-D total absolute error per iteration")
+def fig4_9(seeds=None, df: pd.DataFrame | None = None) -> Figure:
+    seeds = _seeds(seeds)
+    df = compare_models("2d", seeds) if df is None else df
+    return _curve_fig(df, "TAE", "2-D: sin(πx1)·sin(πx2), TAE (eq 4.39)", seeds)
+
+
+@register("fig4.10", kind="figure", chapter=4, title="2-D RMSE per iteration")
+def fig4_10(seeds=None, df: pd.DataFrame | None = None) -> Figure:
+    seeds = _seeds(seeds)
+    df = compare_models("2d", seeds) if df is None else df
+    return _curve_fig(df, "RMSE", "2-D: sin(πx1)·sin(πx2), RMSE (eq 4.40)", seeds)
+
+
+def ranking_summary(df: pd.DataFrame) -> pd.DataFrame:
+    """Per model: final TAE/RMSE (mean ± std), iterations to get within 10 % of its final RMSE, and
+    in how many seeds the model has the lowest final training RMSE."""
+    last = df[df.iteration == df.iteration.max()]
+    piv = last.pivot(index="seed", columns="model", values="RMSE")
+    best = piv.idxmin(axis=1).value_counts()
+    rows = []
+    for k, sub in last.groupby("model", sort=False):
+        speed = []
+        for _, s in df[df.model == k].groupby("seed"):
+            fin = s.RMSE.iloc[-1]
+            speed.append(int(s.iteration[s.RMSE <= 1.1 * fin].min()))
+        rows.append({"model": k, "cells": int(sub.cells.iloc[0]), "adjustable": int(sub.adjustable.iloc[0]),
+                     "final TAE mean": sub.TAE.mean(), "final TAE std": sub.TAE.std(ddof=1),
+                     "final RMSE mean": sub.RMSE.mean(), "final RMSE std": sub.RMSE.std(ddof=1),
+                     "final test RMSE mean": sub.RMSE_test.mean(), "final test RMSE std": sub.RMSE_test.std(ddof=1),
+                     "iterations to 110 % of final": float(np.mean(speed)),
+                     "lowest RMSE in seeds": int(best.get(k, 0)), "seeds": len(sub)})
+    return pd.DataFrame(rows).set_index("model")
+
+
+# ---------------------------------------------------------------------------------------------
+# beyond the thesis: memory needed to reach a target error; learning-rate range
+# ---------------------------------------------------------------------------------------------
+SIZES_1D = {"CMAC": [12, 20, 30, 45, 70, 100, 150], "FCMAC": [4, 6, 8, 11, 15, 20, 28],
+            "HCFCMAC": [4, 6, 8, 11, 15, 20, 28], "HC-uniform": [4, 6, 8, 11, 15, 20, 28]}
+
+
+def memory_sweep(key: str, seeds: Sequence[int], sizes: dict[str, list[int]] | None = None,
+                 iterations: int = 20, progress: bool = False) -> pd.DataFrame:
+    """Final test RMSE against memory for every model and size."""
+    prob = PROBLEMS[key]
+    sizes = SIZES_1D if sizes is None else sizes
+    jobs = [(k, sz, s) for k, lst in sizes.items() for sz in lst for s in seeds]
+    if progress:
+        from tqdm.auto import tqdm
+        jobs = tqdm(jobs, desc="memory sweep")
+    recs = []
+    for k, sz, s in jobs:
+        _, df = train_curve(k, sz, prob, s, iterations)
+        last = df.iloc[-1]
+        recs.append(dict(model=k, size=sz, seed=s, cells=int(last.cells), adjustable=int(last.adjustable),
+                         RMSE_test=float(last.RMSE_test), RMSE=float(last.RMSE)))
+    return pd.DataFrame(recs)
+
+
+def cells_to_target(sweep: pd.DataFrame, target: float, measure: str = "cells") -> pd.DataFrame:
+    """Smallest memory (``measure``) whose median test RMSE over seeds is ≤ ``target``."""
+    med = sweep.groupby(["model", measure], sort=False).RMSE_test.median().reset_index()
+    rows = []
+    for k, sub in med.groupby("model", sort=False):
+        ok = sub[sub.RMSE_test <= target]
+        rows.append({"model": k, f"min {measure} for RMSE ≤ {target:g}": int(ok[measure].min()) if len(ok) else None,
+                     "best median RMSE in sweep": float(sub.RMSE_test.min())})
+    return pd.DataFrame(rows).set_index("model")
+
+
+def lr_sweep(key: str, seeds: Sequence[int], lrs: Sequence[float], iterations: int = 20,
+             models=("CMAC", "FCMAC", "HCFCMAC"), progress: bool = False) -> pd.DataFrame:
+    """Final training RMSE for each learning rate; ``diverged`` when non-finite or above 10× the initial error."""
+    prob = PROBLEMS[key]
+    jobs = [(k, lr, s) for k in models for lr in lrs for s in seeds]
+    if progress:
+        from tqdm.auto import tqdm
+        jobs = tqdm(jobs, desc="learning-rate sweep")
+    recs = []
+    for k, lr, s in jobs:
+        X, y, _, _ = data_for(prob, s)
+        y0 = rmse(y, np.zeros_like(y))
+        _, df = train_curve(k, BUDGETS[key][k], prob, s, iterations, lr=lr)
+        fin = float(df.RMSE.iloc[-1])
+        recs.append(dict(model=k, lr=lr, seed=s, RMSE=fin, diverged=bool(not np.isfinite(fin) or fin > 10 * y0)))
+    return pd.DataFrame(recs)
+
+
+@register("fig4.x_memory", kind="figure", chapter=4, title="Test RMSE against memory for CMAC, FCMAC, HCFCMAC")
+def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float = 0.05,
+                  measure: str = "adjustable") -> Figure:
+    seeds = config.seeds(quick=2, full=5) if seeds is None else list(seeds)
+    sweep = memory_sweep("1d", seeds) if sweep is None else sweep
+    fig, ax = plotting.subplots(figsize=(6.4, 3.8))
+    for k, sub in sweep.groupby("model", sort=False):
+        g = sub.groupby(measure).RMSE_test
+        med = g.median()
+        c = plotting.MODEL_COLORS.get(k, "0.5")
+        ax.plot(med.index, med.values, "-o", ms=3, color=c, label=k, ls="--" if k == "HC-uniform" else "-")
+        ax.fill_between(med.index, g.min().values, g.max().values, color=c, alpha=0.15)
+    ax.axhline(target, color="k", lw=0.8, ls=":", label=f"target RMSE {target:g}")
+    ax.set(xscale="log", yscale="log", xlabel=f"memory: {'adjustable numbers' if measure == 'adjustable' else 'cells'}",
+           ylabel="test RMSE after 20 iterations (-)", title="1-D sin x + cos x: accuracy vs memory")
+    ax.legend(fontsize=8)
+    plotting.stamp(fig, seeds=seeds, extra="median, band = min–max over seeds")
+    return fig
+
+
+@register("fig4.x_lr", kind="figure", chapter=4, title="Learning-rate range: convergence and divergence")
+def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None) -> Figure:
+    seeds = config.seeds(quick=2, full=3) if seeds is None else list(seeds)
+    sweep = lr_sweep("1d", seeds, LR_GRID) if sweep is None else sweep
+    fig, ax = plotting.subplots(figsize=(6.4, 3.8))
+    for k, sub in sweep.groupby("model", sort=False):
+        g = sub.groupby("lr")
+        med = g.RMSE.median().replace(np.inf, np.nan)
+        c = plotting.MODEL_COLORS.get(k, "0.5")
+        ax.plot(med.index, med.values, "-o", ms=3, color=c, label=k)
+        div = g.diverged.mean()
+        for lr, frac in div.items():
+            if frac > 0:
+                ax.plot([lr], [ax.get_ylim()[1] if np.isnan(med.get(lr, np.nan)) else med[lr]], "x", color=c, ms=9)
+    ax.axvline(2.0, color="k", lw=0.8, ls=":", label="β = 2 (LMS stability limit)")
+    ax.set(xscale="log", yscale="log", xlabel="learning rate β / L_r (-)",
+           ylabel="training RMSE after 20 iterations (-)", title="1-D: where learning converges (× = diverged)")
+    ax.legend(fontsize=8)
+    plotting.stamp(fig, seeds=seeds)
+    return fig
+
+
+LR_GRID = [0.05, 0.2, 0.5, 1.0, 1.5, 1.9, 2.1, 2.5, 3.0, 4.0]
