@@ -9,7 +9,7 @@
 conclusions:
   - id: c0.cmac_properties
     where: "§7.1, opening paragraphs"
-    statement: >-
+    text: >-
       CMAC generalises locally and trains quickly, which suits real-time control, but the memory it needs
       grows steeply with the number of inputs, and memory and computing time both matter in real time.
     evidence: ["tab4.1.*", "fig4.5.*", "fig4.6.*", "fig4.7.*", "fig4.8.*"]
@@ -17,14 +17,14 @@ conclusions:
     note: "The thesis compares CMAC only with its fuzzy variants, never with other network types, so 'fast compared with other networks' is not tested."
   - id: c0.qlearning_state_space
     where: "§7.1, opening paragraphs"
-    statement: >-
+    text: >-
       Q-learning is cheap per step and converges, but large state spaces need long training and much memory;
       this is the motivation for the semi-online fuzzy variant (SOFQL).
     evidence: ["fig5.5.*", "fig5.6.*", "sec5.*"]
     notebooks: [ch03_cmac_qlearning, ch03_q_lambda, ch05_footstep_planning]
   - id: c1.memory_vs_dimension
     where: "§7.1 point 1"
-    statement: >-
+    text: >-
       The memory of a CMAC grows exponentially with input dimension and depends on its structure parameters;
       choosing those parameters well gives a small modelling error with less memory and less computing time.
     evidence: ["tab4.1.*", "fig4.5.*", "fig4.6.*", "sec4.4.*", "sec3.*"]
@@ -32,7 +32,7 @@ conclusions:
     note: "The structure-optimisation algorithm is announced (§1.7, §3) but reported without numbers."
   - id: c2.hcfcmac
     where: "§7.1 point 2"
-    statement: >-
+    text: >-
       HCFCMAC extends fuzzy CMAC with hierarchical clustering, so that input regions where the target varies
       more receive more memory cells; tested on a robot arm, it is claimed to learn accurately.
     evidence: ["fig4.7.*", "fig4.8.*", "fig4.9.*", "fig4.10.*", "tab4.3.*", "fig4.14.*", "fig4.15.*", "fig4.16.*", "fig4.17.*", "fig4.18.*", "sec4.6.*"]
@@ -40,7 +40,7 @@ conclusions:
     note: "The arm results themselves conflict with the accuracy claim (inventory C5: CMAC 0.18 mm vs HCFCMAC ~0.3 mm)."
   - id: c3.footstep_planning
     where: "§7.1 point 3"
-    statement: >-
+    text: >-
       Footstep planning over a few steps with two SOFQL learners (one for step length and duration, one for
       maximum step height) lets the biped step over obstacles; claimed advantages are short computing time and
       validity for static and moving, predictable and unpredictable obstacles.
@@ -49,7 +49,7 @@ conclusions:
     note: "The computing-time claim has no number in the thesis; it needs an explicit benchmark (inventory §3 item 10)."
   - id: c4.biped_model
     where: "§7.1 point 4"
-    statement: >-
+    text: >-
       A five-link sagittal model has enough degrees of freedom to describe walking while keeping the
       equations manageable; its kinematics and single-support Lagrangian dynamics are derived.
     evidence: []
@@ -57,7 +57,7 @@ conclusions:
     note: "A derivation, not a result: it is checked by re-deriving the equations symbolically in ch06_biped_model (see data/errata/ch06.yaml), not by registry rows."
   - id: c5.two_level_control
     where: "§7.1 point 5"
-    statement: >-
+    text: >-
       Designing the two control levels separately works: the high level plans footsteps with SOFQL and
       generates foot trajectories and joint angles, the low level uses HCFCMAC to learn the predicted swing
       trajectory and track it; this is shown for a footless robot in the sagittal plane.
@@ -65,14 +65,14 @@ conclusions:
     notebooks: [ch06_biped_model]
   - id: c6.sofql_computing_time
     where: "§7.1, closing paragraph"
-    statement: >-
+    text: >-
       SOFQL needs less computing time than other forms of Q-learning.
     evidence: ["sec5.*"]
     notebooks: [ch05_footstep_planning]
     note: "No timing or iteration count is printed; needs a benchmark against plain (fuzzy) Q-learning."
   - id: c7.trajectory_prediction
     where: "§7.1, closing paragraph"
-    statement: >-
+    text: >-
       HCFCMAC can predict the swing trajectory while the robot moves, in line with the predictive role
       ascribed to the cerebellum.
     evidence: ["fig6.16.*", "fig6.17.*", "fig6.18.*"]
