@@ -186,3 +186,28 @@ def test_batch_mode_learns():
     assert rmse(y, h.predict(x)) < 0.03
     f = FuzzyCMAC(10, 0, 1).fit(x, y, epochs=60, lr=0.8, batch_size=None)
     assert rmse(y, f.predict(x)) < 0.2
+
+
+def test_online_step_equals_negative_gradient():
+    rng = np.random.default_rng(8)
+    X = rng.uniform(0, 1, (60, 2))
+    y = X[:, 0] ** 2 - X[:, 1]
+    h = HCFCMAC(5, 0, 1, dims=2, lr_rf=0.03, neighbourhood=0.5).fit(X, y, epochs=2, lr=0.3)
+    x, t = np.array([[0.42, 0.61]]), np.array([0.7])
+    ids, G = h.gradients(x, t)
+    before = h.memory.read(ids).copy()
+    h.partial_fit(x, t, lr=0.2)
+    step = np.full(h.row_width, 0.2)
+    step[h.layout["centre"]] = step[h.layout["width"]] = 0.03
+    np.testing.assert_allclose(h.memory.read(ids), before - step * G, rtol=1e-10, atol=1e-12)
+
+
+def test_init_bins_groups_inputs():
+    rng = np.random.default_rng(9)
+    x = rng.uniform(0, 1, 500)
+    res = cluster_1d(x, np.sin(6 * x), 5, 0.5, 0.0, 1.0, init_bins=20)
+    assert res.distinct.size == 20 and res.counts.sum() == 500 and res.centroids.size == 5
+    b = res.boundaries
+    assert b[0] == 0.0 and b[-1] == 1.0 and np.all(np.diff(b) > 0)
+    with pytest.raises(ValueError):
+        cluster_1d(x, x, 5, init_bins=3)  # fewer initial clusters than M̂

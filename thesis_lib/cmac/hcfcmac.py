@@ -89,7 +89,7 @@ class Clustering1D:
 
 
 def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None, high: float | None = None,
-               y_range=None) -> Clustering1D:
+               y_range=None, init_bins: int | None = None) -> Clustering1D:
     """Hierarchical clustering of one input dimension (eqs 4.8–4.15), see the module docstring.
 
     Parameters
@@ -99,6 +99,11 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
     phi : φ1 ∈ [0, 1] (weight of the output difference); φ2 = 1 − phi weights the input distance.
     low, high : domain of the dimension (default: data range); used for ΔR normalisation and boundaries.
     y_range : per-output scale for ΔV (default: training range of each output; constant outputs use 1).
+    init_bins : if None (the thesis, eq 4.9) every distinct input value is an initial cluster. With
+        continuous random inputs in several dimensions each such cluster holds one sample, whose output
+        depends on the *other* inputs, so ΔV is noise. ``init_bins = B`` first groups the inputs into
+        ``B`` equal-width bins (initial cluster = non-empty bin, V = mean output of its samples, R =
+        midpoint of its members) -- a documented deviation that makes V a marginal mean again.
     """
     M_hat = V.positive("n_clusters", n_clusters, integer=True, minimum=2, strict=False)
     phi = float(phi)
@@ -122,19 +127,31 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
     yr = np.where(yr > 0, yr, 1.0)
     Yn = Y / yr
     D = hi_d - lo_d
-    uniq, inv = np.unique(x, return_inverse=True)
+    if init_bins is None:
+        uniq, inv = np.unique(x, return_inverse=True)
+        g_lo = g_hi = uniq
+    else:
+        nb = V.positive("init_bins", init_bins, integer=True)
+        key = np.clip(np.floor((x - lo_d) / D * nb), 0, nb - 1).astype(np.int64)
+        _, inv = np.unique(key, return_inverse=True)
+        G = int(inv.max()) + 1
+        g_lo = np.full(G, np.inf)
+        g_hi = np.full(G, -np.inf)
+        np.minimum.at(g_lo, inv, x)
+        np.maximum.at(g_hi, inv, x)
+        uniq = (g_lo + g_hi) / 2
     M0 = uniq.size
     if M0 < M_hat:
-        raise ValueError(f"only {M0} distinct input values but n_clusters={M_hat}; need at least n_clusters "
-                         "distinct training inputs in every dimension")
+        raise ValueError(f"only {M0} distinct input values (initial clusters) but n_clusters={M_hat}; need at "
+                         "least n_clusters distinct training inputs in every dimension")
     cnt = np.bincount(inv, minlength=M0).astype(float)
     sy = np.stack([np.bincount(inv, weights=Yn[:, c], minlength=M0) for c in range(k)], axis=1)
     un = (uniq - lo_d) / D  # normalised positions
     p1, p2 = phi, 1.0 - phi
     sqk = math.sqrt(k)
 
-    lo_l = un.tolist()
-    hi_l = un.tolist()
+    lo_l = ((g_lo - lo_d) / D).tolist()
+    hi_l = ((g_hi - lo_d) / D).tolist()
     cnt_l = cnt.tolist()
     if k == 1:
         sy_l = sy[:, 0].tolist()
@@ -142,7 +159,7 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
     else:
         sy_a = sy.copy()
         Vv = list(sy_a / cnt[:, None])
-    R = ((un + un) / 2).tolist()
+    R = ((np.asarray(lo_l) + np.asarray(hi_l)) / 2).tolist()
     nxt = list(range(1, M0)) + [-1]
     prv = [-1] + list(range(M0 - 1))
     ver = [0] * M0
@@ -154,6 +171,7 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
         Va = np.asarray(Vv)
         dV = np.sqrt(((Va[1:] - Va[:-1]) ** 2).sum(axis=1)) / sqk
     Ra = np.asarray(R)
+    del un
     c0 = p1 * dV + p2 * np.abs(Ra[1:] - Ra[:-1])
     zeros = [0] * (M0 - 1)
     heap = list(zip(c0.tolist(), range(M0 - 1), zeros, range(1, M0), zeros, strict=True))
@@ -236,13 +254,16 @@ class HCFCMAC:
         Cell table; "sparse" allocates only cells that were updated.
     clip : bool
         Clip out-of-domain inputs instead of raising ValueError.
+    init_bins : int, optional
+        Pre-group each input into this many equal-width bins before clustering (see :func:`cluster_1d`);
+        None follows the thesis (one initial cluster per distinct value).
     """
 
     W_SIGMA_MIN = 1e-3
 
     def __init__(self, n_clusters, low=0.0, high=1.0, dims: int | None = None, n_outputs: int = 1,
                  phi: float = 0.5, neighbourhood: float = 0.2, width: float = 1.0, lr_rf: float = 0.0,
-                 memory: str = "dense", clip: bool = False):
+                 memory: str = "dense", clip: bool = False, init_bins: int | None = None):
         nc = np.atleast_1d(np.asarray(n_clusters)).ravel()
         if dims is None:
             dims = max(np.size(low), np.size(high), nc.size)
@@ -267,6 +288,7 @@ class HCFCMAC:
             raise TypeError("clip must be True or False")
         self.memory_kind = memory
         self.clip = clip
+        self.init_bins = None if init_bins is None else V.positive("init_bins", init_bins, integer=True)
         k, J = self.n_outputs, self.dims
         self.layout = {"w_m": slice(0, k), "w_sigma": slice(k, k + 1), "centre": slice(k + 1, k + 1 + J),
                        "width": slice(k + 1 + J, k + 1 + 2 * J)}
@@ -281,8 +303,8 @@ class HCFCMAC:
         """Build the non-uniform memory axes by hierarchical clustering (eqs 4.8–4.15); resets the memory."""
         X = V.check_domain(V.as_inputs(X, self.dims), self.low, self.high, self.clip)
         Y, _ = V.as_targets(y, X.shape[0], self.n_outputs)
-        self.clusterings = [cluster_1d(X[:, j], Y, self.n_clusters[j], self.phi, self.low[j], self.high[j])
-                            for j in range(self.dims)]
+        self.clusterings = [cluster_1d(X[:, j], Y, self.n_clusters[j], self.phi, self.low[j], self.high[j],
+                                       init_bins=self.init_bins) for j in range(self.dims)]
         self._set_axes([c.centroids for c in self.clusterings], [c.boundaries for c in self.clusterings])
         return self
 

@@ -178,29 +178,50 @@ def surface_43(X: np.ndarray) -> np.ndarray:
     return np.tanh(8 * (X[:, 0] - 0.6)) + np.tanh(8 * (X[:, 1] - 0.3))
 
 
+STEEP_LINES = (0.6, 0.3)  #: where surface_43 changes fast, per input
+
+
+def fig4_3_axes(seed: int = 0, n_cells: int = 10, phi: float = 0.7, n_side: int = 41,
+                design: str = "grid", init_bins: int | None = None) -> HCFCMAC:
+    """The clustered quantisation of Fig 4.3(b/c): an HCFCMAC after ``fit_quantisation`` on
+    ``n_side²`` training inputs laid on a grid (``design="grid"``) or drawn at random (``"random"``)."""
+    if design == "grid":
+        g = np.linspace(0, 1, n_side)
+        X = np.stack([a.ravel() for a in np.meshgrid(g, g, indexing="ij")], axis=1)
+    elif design == "random":
+        X = np.random.default_rng(seed).uniform(0, 1, (n_side**2, 2))
+    else:
+        raise ValueError(f"design must be 'grid' or 'random', got {design!r}")
+    return HCFCMAC(n_cells, 0, 1, dims=2, phi=phi, init_bins=init_bins).fit_quantisation(X, surface_43(X))
+
+
+def boundaries_near_steep(boundaries: Sequence[np.ndarray], width: float = 0.15) -> int:
+    """Number of inner cell boundaries within ±width of the steep line of their dimension."""
+    return int(sum(np.sum(np.abs(b[1:-1] - c) <= width) for b, c in zip(boundaries, STEEP_LINES, strict=True)))
+
+
 @register("fig4.3", kind="figure", chapter=4, title="Uniform CMAC memory vs hierarchically clustered memory")
-def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_train: int = 2000) -> Figure:
+def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_side: int = 41) -> Figure:
     seed = 0 if seeds is None else list(seeds)[0]
-    rng = np.random.default_rng(seed)
-    X = rng.uniform(0, 1, (n_train, 2))
-    y = surface_43(X)
-    hc = HCFCMAC(n_cells, 0, 1, dims=2, phi=phi).fit_quantisation(X, y)
     g = np.linspace(0, 1, 150)
     G1, G2 = np.meshgrid(g, g, indexing="ij")
     Z = surface_43(np.c_[G1.ravel(), G2.ravel()]).reshape(G1.shape)
-    fig, axes = plotting.subplots(1, 2, figsize=(9, 4))
+    fig, axes = plotting.subplots(1, 3, figsize=(13, 4.2))
     uni = np.linspace(0, 1, n_cells + 1)
-    for ax, (b1, b2), title in ((axes[0], (uni, uni), f"(a) uniform: {n_cells}×{n_cells} cells"),
-                                (axes[1], (hc.boundaries[0], hc.boundaries[1]),
-                                 f"(b) hierarchically clustered: {n_cells}×{n_cells} cells, φ1={phi}")):
+    panels = [((uni, uni), f"(a) uniform CMAC axes, {n_cells}×{n_cells}")]
+    for design, label in (("grid", f"(b) clustered, {n_side}×{n_side} grid data"),
+                          ("random", f"(c) clustered, {n_side**2} random samples")):
+        hc = fig4_3_axes(seed, n_cells, phi, n_side, design)
+        panels.append(((hc.boundaries[0], hc.boundaries[1]), label))
+    for ax, (bnds, title) in zip(axes, panels, strict=True):
         im = ax.pcolormesh(G1, G2, Z, shading="auto", cmap="coolwarm")
-        for b in b1:
+        for b in bnds[0]:
             ax.axvline(b, color="k", lw=0.8)
-        for b in b2:
+        for b in bnds[1]:
             ax.axhline(b, color="k", lw=0.8)
         ax.set(xlabel="x1 (-)", ylabel="x2 (-)", title=title, xlim=(0, 1), ylim=(0, 1))
-    fig.colorbar(im, ax=axes, label="target y (-)")
-    plotting.stamp(fig, seeds=[seed], extra=f"n_train={n_train}")
+    fig.colorbar(im, ax=axes, label="target y (-)", shrink=0.9)
+    plotting.stamp(fig, seeds=[seed], extra=f"M̂={n_cells} per input, φ1={phi}")
     return fig
 
 
@@ -219,7 +240,7 @@ def fig4_4(seeds=None, n: int = 24, m_hat: int = 6, phi: float = 0.5) -> Figure:
         ax0.axvline(b, color="0.6", lw=0.8, ls="--")
     ax0.plot(res.centroids, res.values[:, 0], "s", color=plotting.MODEL_COLORS["HCFCMAC"], ms=7,
              label="final centroid R, value V")
-    ax0.set(xlabel="input x_j (-)", ylabel="output y (-)", title="training data and the 6 final clusters")
+    ax0.set(xlabel="input x_j (-)", ylabel="output y (-)", title=f"training data and the {m_hat} final clusters")
     ax0.legend(loc="lower left")
     cmap = plotting.plt.get_cmap("tab20")
     for row, t in enumerate(steps):
@@ -255,8 +276,9 @@ PROBLEMS = {
 }
 
 #: size parameter per model giving comparable budgets of adjustable numbers (reported in budget_table)
-BUDGETS = {"1d": {"CMAC": 80, "FCMAC": 20, "HCFCMAC": 20}, "2d": {"CMAC": 400, "FCMAC": 8, "HCFCMAC": 8}}
-LR = {"CMAC": 0.5, "FCMAC": 0.5, "HCFCMAC": 0.5}
+BUDGETS = {"1d": {"CMAC": 80, "FCMAC": 20, "HCFCMAC": 20},
+           "2d": {"CMAC": 400, "FCMAC": 8, "HCFCMAC": 8, "HCFCMAC-binned": 8}}
+LR = {"CMAC": 0.5, "FCMAC": 0.5, "HCFCMAC": 0.5, "HCFCMAC-binned": 0.5, "HC-uniform": 0.5}
 LR_RF = 0.05
 CMAC_LAYERS = 4
 
@@ -283,6 +305,9 @@ def make_model(kind: str, size: int, prob: Problem):
         return FuzzyCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF)
     if kind == "HCFCMAC":
         return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, phi=0.5, neighbourhood=0.2)
+    if kind == "HCFCMAC-binned":
+        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, phi=0.5, neighbourhood=0.2,
+                       init_bins=2 * size)
     if kind == "HC-uniform":
         return HCFCMAC.uniform(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, neighbourhood=0.2)
     raise ValueError(f"unknown model kind {kind!r}")
@@ -327,7 +352,7 @@ def train_curve(kind: str, size: int, prob: Problem, seed: int, iterations: int 
         recs.append(rec)
 
     with np.errstate(over="ignore", invalid="ignore"):
-        if isinstance(m, HCFCMAC):
+        if kind in ("HCFCMAC", "HCFCMAC-binned"):  # "HC-uniform" keeps its uniform axes
             m.fit_quantisation(X, y)
         m.fit(X, y, epochs=iterations, lr=lr, batch_size=1, callback=cb)
     df = pd.DataFrame(recs)
@@ -336,10 +361,11 @@ def train_curve(kind: str, size: int, prob: Problem, seed: int, iterations: int 
     return m, df
 
 
-def compare_models(key: str, seeds: Sequence[int], iterations: int = 20, models=("CMAC", "FCMAC", "HCFCMAC"),
+def compare_models(key: str, seeds: Sequence[int], iterations: int = 20, models=None,
                    progress: bool = False) -> pd.DataFrame:
-    """Error curves of the three models on problem ``key`` ("1d" | "2d") for every seed."""
+    """Error curves of the models of ``BUDGETS[key]`` on problem ``key`` ("1d" | "2d") for every seed."""
     prob = PROBLEMS[key]
+    models = list(BUDGETS[key]) if models is None else models
     jobs = [(k, s) for k in models for s in seeds]
     if progress:
         from tqdm.auto import tqdm
@@ -354,10 +380,17 @@ def budget_table(key: str) -> pd.DataFrame:
     for k, size in BUDGETS[key].items():
         m = make_model(k, size, prob)
         desc = (f"Δq = {m.quant_step[0]:.4g}, N_l = {m.n_layers}" if k == "CMAC"
-                else f"{size} per dimension")
+                else f"{size} per dimension" + (f", init_bins = {2 * size}" if k == "HCFCMAC-binned" else ""))
         rows.append(dict(model=k, structure=desc, cells=n_cells_of(m), adjustable_numbers=n_adjustable(m),
                          lr=LR[k], lr_receptive_fields=0.0 if k == "CMAC" else LR_RF))
     return pd.DataFrame(rows).set_index("model")
+
+
+_EXTRA_COLORS = {"HCFCMAC-binned": "#17becf", "HC-uniform": "#8c564b"}
+
+
+def _color(kind: str) -> str:
+    return plotting.MODEL_COLORS.get(kind, _EXTRA_COLORS.get(kind, "0.4"))
 
 
 def _curve_fig(df: pd.DataFrame, metric: str, title: str, seeds) -> Figure:
@@ -365,7 +398,7 @@ def _curve_fig(df: pd.DataFrame, metric: str, title: str, seeds) -> Figure:
     for k, sub in df.groupby("model", sort=False):
         piv = sub.pivot(index="iteration", columns="seed", values=metric)
         mu, lo, hi = piv.median(axis=1), piv.quantile(0.1, axis=1), piv.quantile(0.9, axis=1)
-        c = plotting.MODEL_COLORS.get(k, "0.3")
+        c = _color(k)
         cells = int(sub.cells.iloc[0])
         ax.plot(mu.index, mu.values, "-o", ms=3, color=c, label=f"{k} ({cells} cells, {int(sub.adjustable.iloc[0])} numbers)")
         ax.fill_between(mu.index, lo.values, hi.values, color=c, alpha=0.2)
@@ -492,7 +525,7 @@ def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float =
     for k, sub in sweep.groupby("model", sort=False):
         g = sub.groupby(measure).RMSE_test
         med = g.median()
-        c = plotting.MODEL_COLORS.get(k, "0.5")
+        c = _color(k)
         ax.plot(med.index, med.values, "-o", ms=3, color=c, label=k, ls="--" if k == "HC-uniform" else "-")
         ax.fill_between(med.index, g.min().values, g.max().values, color=c, alpha=0.15)
     ax.axhline(target, color="k", lw=0.8, ls=":", label=f"target RMSE {target:g}")
@@ -511,7 +544,7 @@ def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None) -> Figure:
     for k, sub in sweep.groupby("model", sort=False):
         g = sub.groupby("lr")
         med = g.RMSE.median().replace(np.inf, np.nan)
-        c = plotting.MODEL_COLORS.get(k, "0.5")
+        c = _color(k)
         ax.plot(med.index, med.values, "-o", ms=3, color=c, label=k)
         div = g.diverged.mean()
         for lr, frac in div.items():
