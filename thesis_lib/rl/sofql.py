@@ -1,0 +1,153 @@
+"""Semi-online fuzzy Q-learning (SOFQL): FQL plus a database of learning samples (§5.2.5, Fig 5.3).
+
+After Carreras, Ridao & El-Fakdi (2003, semi-online neural Q-learning). The four phases of Fig 5.3:
+
+1. collect the sample ``(s_t, a_t, r_{t+1}, s_{t+1})``;
+2. update the database: every stored sample whose distance to the new one, measured on the vector
+   ``(s_t, a_t, r_{t+1})`` scaled per component, is *less than the density parameter* is deleted, then the
+   new sample is stored — so no two stored samples are ever closer than the density parameter (the
+   thesis names it "t"; its value, the metric and the database size are not given, inventory Fig 5.3);
+3. update the fuzzy Q table with *all* samples of the database (one sweep per environment step);
+4. choose the next action (the print says "new action r_{t+1}", a typo).
+
+The sweep is a batch (Jacobi) update: every sample's TD error is computed with the same q table and
+the increments ``Δq[i, j] = β Σ_m α_i(s_m) δ_m [j_{m,i} = j] / max(1, Σ_m α_i(s_m) [j_{m,i} = j])``
+are applied together. The normaliser keeps the step bounded when many samples share a rule and action
+(it reduces to eq 5.10 when the database holds one sample). This choice is documented in
+``data/errata/ch05.yaml``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from thesis_lib.rl.fql import FQLChoice, FuzzyQLearner
+from thesis_lib.rl.fuzzy_sets import RuleBase
+
+
+class SampleDatabase:
+    """Samples with a density rule: a new sample evicts every stored one closer than ``density``.
+
+    ``key`` vectors are compared with the Euclidean norm after division by ``scales``. Other fields are
+    stored alongside as NumPy arrays (``payload`` keyword arguments of :meth:`add`). ``max_size``
+    optionally caps the size (the oldest sample is dropped).
+    """
+
+    def __init__(self, density: float, scales: ArrayLike | None = None, max_size: int | None = None) -> None:
+        density = float(density)
+        if not np.isfinite(density) or density < 0:
+            raise ValueError(f"density must be finite and >= 0, got {density}")
+        if max_size is not None and (not isinstance(max_size, (int, np.integer)) or max_size < 1):
+            raise ValueError(f"max_size must be None or an int >= 1, got {max_size!r}")
+        self.density = density
+        self.scales = None if scales is None else np.asarray(scales, dtype=float)
+        if self.scales is not None and np.any(self.scales <= 0):
+            raise ValueError("scales must be > 0")
+        self.max_size = max_size
+        self.keys: NDArray[np.float64] | None = None
+        self.data: dict[str, NDArray[Any]] = {}
+        self.n_added = 0
+        self.n_evicted = 0
+
+    def __len__(self) -> int:
+        return 0 if self.keys is None else int(self.keys.shape[0])
+
+    def _scaled(self, k: NDArray[np.float64]) -> NDArray[np.float64]:
+        return k if self.scales is None else k / self.scales
+
+    def add(self, key: ArrayLike, **payload: Any) -> int:
+        """Insert a sample; returns how many stored samples it evicted."""
+        k = np.asarray(key, dtype=float).ravel()
+        if not np.all(np.isfinite(k)):
+            raise ValueError("sample key must be finite")
+        if self.scales is not None and self.scales.shape != k.shape:
+            raise ValueError(f"key has {k.size} components but scales has {self.scales.size}")
+        if self.keys is None:
+            self.keys = k[None].copy()
+            self.data = {name: np.asarray(v)[None].copy() for name, v in payload.items()}
+            self.n_added += 1
+            return 0
+        if k.shape[0] != self.keys.shape[1]:
+            raise ValueError(f"key must have {self.keys.shape[1]} components, got {k.shape[0]}")
+        if set(payload) != set(self.data):
+            raise ValueError(f"payload fields must be {sorted(self.data)}, got {sorted(payload)}")
+        dist = np.linalg.norm(self._scaled(self.keys) - self._scaled(k), axis=1)
+        keep = dist >= self.density
+        if self.max_size is not None and keep.sum() >= self.max_size:
+            oldest = np.flatnonzero(keep)[: keep.sum() - self.max_size + 1]
+            keep[oldest] = False
+        evicted = int((~keep).sum())
+        self.keys = np.concatenate([self.keys[keep], k[None]])
+        for name, v in payload.items():
+            self.data[name] = np.concatenate([self.data[name][keep], np.asarray(v)[None]])
+        self.n_added += 1
+        self.n_evicted += evicted
+        return evicted
+
+    def min_pairwise_distance(self) -> float:
+        """Smallest scaled distance between two stored samples (``inf`` with fewer than two)."""
+        if len(self) < 2:
+            return float("inf")
+        K = self._scaled(self.keys)
+        d = np.linalg.norm(K[:, None, :] - K[None, :, :], axis=-1)
+        d[np.diag_indices_from(d)] = np.inf
+        return float(d.min())
+
+
+class SemiOnlineFQL(FuzzyQLearner):
+    """FQL whose every update sweeps a :class:`SampleDatabase` of past samples (Fig 5.3).
+
+    Extra parameters: ``density`` (scaled distance below which an old sample is replaced),
+    ``reward_scale`` (divides the reward in the distance; default 1), ``max_size`` (optional cap).
+    The state is scaled by the rule-base range and the action by the action-set range.
+    """
+
+    def __init__(self, rule_base: RuleBase, actions: ArrayLike, *, density: float = 0.05,
+                 reward_scale: float = 1.0, max_size: int | None = None, **kwargs: Any) -> None:
+        super().__init__(rule_base, actions, **kwargs)
+        if reward_scale <= 0:
+            raise ValueError(f"reward_scale must be > 0, got {reward_scale}")
+        s_scale = np.maximum(rule_base.high - rule_base.low, 1e-12)
+        a_scale = np.maximum(self.actions.max(axis=0) - self.actions.min(axis=0), 1e-12)
+        scales = np.concatenate([s_scale, a_scale, [float(reward_scale)]])
+        self.db = SampleDatabase(density, scales=scales, max_size=max_size)
+
+    def _sparse(self, alpha: NDArray[np.float64]) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        """The K largest strengths (K = 2^n_inputs bounds the active rules of triangular partitions)."""
+        K = min(self.n_rules, 2 ** self.rule_base.n_inputs)
+        idx = np.argpartition(-alpha, K - 1)[:K] if K < self.n_rules else np.arange(self.n_rules)
+        return idx.astype(np.int64), alpha[idx]
+
+    def update(self, choice: FQLChoice, r: float, s2: ArrayLike, done: bool) -> float:
+        """Phases 1–3 of Fig 5.3: store the sample, then sweep the database. Returns the new sample's ΔQ
+        (computed before the sweep, comparable with :meth:`FuzzyQLearner.update`)."""
+        if not np.isfinite(r):
+            raise ValueError(f"reward must be finite, got {r}")
+        s2 = np.asarray(s2, dtype=float)
+        dq_new = self.td_error(choice, r, s2, done)
+        key = np.concatenate([choice.state, choice.action, [float(r)]])
+        idx, w = self._sparse(choice.alpha)
+        idx2, w2 = self._sparse(self.strengths(s2))
+        self.db.add(key, idx=idx, w=w, local=choice.local[idx], r=float(r), idx2=idx2, w2=w2, done=bool(done))
+        self.sweep()
+        self.n_updates += 1
+        return dq_new
+
+    def sweep(self) -> None:
+        """One batch update of the q table with every stored sample (sparse in the active rules)."""
+        d = self.db.data
+        if not d:
+            return
+        idx, w, local, r = d["idx"], d["w"], d["local"], d["r"]
+        qmax = self.q.max(axis=1)
+        v2 = np.where(d["done"], 0.0, (d["w2"] * qmax[d["idx2"]]).sum(axis=1))
+        qsa = (w * self.q[idx, local]).sum(axis=1)
+        delta = r + self.gamma * v2 - qsa
+        flat = (idx * self.n_actions + local).ravel()
+        size = self.q.size
+        num = np.bincount(flat, weights=(w * delta[:, None]).ravel(), minlength=size)
+        den = np.bincount(flat, weights=w.ravel(), minlength=size)
+        self.q += self.beta * (num / np.maximum(den, 1.0)).reshape(self.q.shape)
