@@ -42,6 +42,7 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
+    nb_render_markdown_format: myst
     bibtex_reference_style: author_year
     html_static_path: [_offline_static]
     mathjax_path: mathjax/tex-chtml.js

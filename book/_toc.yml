@@ -17,7 +17,7 @@ parts:
       - file: ch07_conclusions
   - caption: Appendices
     chapters:
-      - file: appendix_reproduction_report
+      - file: reproduction_report
       - file: appendix_errata
       - file: appendix_figure_index
       - file: appendix_bibliography

@@ -55,7 +55,7 @@ def test_toc_has_one_existing_notebook_per_chapter() -> None:
     for ch in range(1, 8):
         nbs = [f for f in files if re.match(rf"ch0{ch}_", f) and (BOOK / f"{f}.ipynb").exists()]
         assert nbs, f"chapter {ch} has no notebook in _toc.yml"
-    for name in ("appendix_reproduction_report", "appendix_errata", "appendix_figure_index",
+    for name in ("reproduction_report", "appendix_errata", "appendix_figure_index",
                  "appendix_bibliography", "appendix_abbreviations"):
         assert name in files, f"appendix {name} missing from _toc.yml"
     on_disk = {p.stem for p in BOOK.glob("*.ipynb")} | {p.stem for p in BOOK.glob("*.md")}
