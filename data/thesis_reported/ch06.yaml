@@ -180,6 +180,7 @@
   kind: qualitative
   tolerance: null
   note: Same pattern as Table 5.1; test over seeds (fraction of runs showing it).
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: tab6.3.do_very_small.vo_small
   value: Gait3
   unit: ''
@@ -400,6 +401,7 @@
   note: The mid-step peak is an assumption of the thesis; the check is that the natural cubic spline through the
     three points (eqs 6.81-6.85, corrected) is symmetric. Leg lengths l1, l2 are not given [C16]; any reachable
     choice works.
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.8.angles_both_signs
   value: the swing hip and knee angles from the inverse kinematics take both negative and positive values over the
     step, because the origin is set below the hip
@@ -408,6 +410,7 @@
   kind: qualitative
   tolerance: null
   note: Depends on l1, l2 only through scale (not given [C16]); state the choice.
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.15.smooth_trajectory
   value: the swing-foot trajectories of the five planned steps (Table 6.1) are smooth
   unit: ''
@@ -416,6 +419,7 @@
   tolerance: null
   note: 'Suggested test: continuous first and second derivatives of the spline and no jumps in the IK angles between
     samples.'
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.15.unique_angles
   value: along every planned swing trajectory the IK gives a single admissible (hip, knee) solution, the branch
     of eq 6.102 with the knee never bending backward
@@ -425,6 +429,7 @@
   tolerance: null
   note: 'The thesis wording (''no uniqueness value'') is read as: the chosen branch is unique and continuous. Check
     with atan2 (errata eq 6.91/6.98).'
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.15.steps_over
   value: following the Table 6.1 plan the swing foot clears the dynamic obstacle
   unit: ''
@@ -432,6 +437,7 @@
   kind: qualitative
   tolerance: null
   note: Obstacle size/height of this example are not restated (presumably the Ch5 example) [C12].
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.16.hcfcmac_fits_ik
   value: two HCFCMACs with input (P3x, P3y) approximate the inverse-kinematics hip and knee angle profiles of one
     swing step well
@@ -441,6 +447,7 @@
   tolerance: null
   note: 'No error figure is printed; suggested criterion: RMS error below 2 degrees on held-out θ1 samples, mean
     over seeds. HCFCMAC hyper-parameters are not given [C20]; state the choice.'
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.17.trajectory_from_hcfcmac
   value: the swing-foot trajectory rebuilt from the HCFCMAC joint angles by forward kinematics follows the planned
     spline trajectory
@@ -450,6 +457,7 @@
   tolerance: null
   note: 'The prose says ''with CMAC'' for this figure; we read it as the HCFCMAC of Fig 6.16. Suggested metric:
     max foot-position error in m.'
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.18.sequence_approximation
   value: over the planned multi-step sequence (left leg swinging first) the HCFCMAC outputs track the left/right
     hip and knee angle profiles
@@ -458,12 +466,14 @@
   kind: qualitative
   tolerance: null
   note: One row covers the four panels (left hip, left knee, right hip, right knee).
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.24.last_step_shorter
   value: once the obstacle is detected the last step before it is shorter than the preceding normal steps
   unit: ''
   source: Fig 6.24, §6.4
   kind: qualitative
   tolerance: null
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.25.clearance
   value: while stepping over, neither the swing-foot tip nor the knee touches the obstacle edge (obstacle height
     0.3 m)
@@ -472,12 +482,14 @@
   kind: qualitative
   tolerance: null
   note: Obstacle length is given both as 0.2 m and 0.1 m in §6.4 [C12].
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.26.short_gait_after
   value: after stepping over, the legs end side by side and one short gait is needed before normal walking resumes
   unit: ''
   source: Figs 6.26-6.27, §6.4
   kind: qualitative
   tolerance: null
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: fig6.28.phase_plane_differs
   value: the ankle, knee and hip phase-plane portraits of step-over walking differ visibly from those of normal
     walking
@@ -495,6 +507,7 @@
   kind: qualitative
   tolerance: null
   note: Also tested in Ch5 (Fig 5.13).
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: sec6.5.success_vs_obstacle_height
   value: the success rate of stepping over rises as the obstacle gets lower
   unit: ''
@@ -502,6 +515,7 @@
   kind: qualitative
   tolerance: null
   note: No numbers are given; needs a sweep of obstacle height.
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
 - id: sec6.5.not_always_avoidable
   value: there are landing positions from which the robot hits the obstacle whatever maximum height the last step
     uses
@@ -509,3 +523,4 @@
   source: §6.5
   kind: qualitative
   tolerance: null
+  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
