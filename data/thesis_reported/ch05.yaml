@@ -1,0 +1,416 @@
+# Chapter 5 registry: every number or claim of chapter 5 (Q-learning path planning §5.3, SOFQL footstep
+# planning §5.7-5.8, Tables 5.1-5.2, summary §5.9). Schema: docs/CONTRACT.md.
+# Computed in book/ch05_footstep_planning.ipynb (functions in thesis_lib/experiments/ch05.py).
+# Tolerances were fixed from the precision of the printed values before running anything:
+# ±5 percentage points for success rates, ±10 % for episode counts, ±1 step for step counts.
+
+# ---------------------------------------------------------------- §5.3 grid world (Figs 5.4-5.6)
+- id: fig5.4.bfs_shortest_path
+  value: 13
+  unit: moves
+  source: Fig 5.4 (map) / inventory §4
+  kind: exact
+  tolerance: 0
+  note: Not printed in the thesis - the optimum that 'the optimal path' of §5.3.2 refers to, computed by BFS on the
+    transcribed map (inventory §4 gives 13 moves and 6 distinct shortest paths).
+- id: fig5.4.n_shortest_paths
+  value: 6
+  unit: paths
+  source: Fig 5.4 (map) / inventory §4
+  kind: exact
+  tolerance: 0
+  note: Number of distinct BFS shortest paths from I to G (inventory check, not printed in the thesis).
+- id: fig5.5.both_optimal
+  value: "both the pseudo-stochastic and the pseudo-exhaustive policy achieve the optimal path"
+  unit: ""
+  source: §5.3.2, Figs 5.5(a, b)
+  kind: qualitative
+  tolerance: null
+  note: Tested as - the greedy path after training has the BFS length (13 moves) for every seed and both methods.
+- id: fig5.6.sum_negative
+  value: "the reward is negative for every step, so every episode's reward sum is below zero"
+  unit: ""
+  source: §5.3.2, Figs 5.6(a, b)
+  kind: qualitative
+  tolerance: null
+- id: fig5.6.conv_stochastic
+  value: 518
+  unit: episodes
+  source: §5.3.2, Fig 5.6(a)
+  kind: stochastic
+  tolerance: 52
+  note: Episodes until the reward sum 'converges' with pseudo-stochastic exploration. The thesis defines neither
+    convergence nor γ, β, P; ours is the episode after which the greedy path stays a BFS shortest path (mean over seeds).
+- id: fig5.6.conv_exhaustive
+  value: 358
+  unit: episodes
+  source: §5.3.2, Fig 5.6(b)
+  kind: stochastic
+  tolerance: 36
+  note: As fig5.6.conv_stochastic, pseudo-exhaustive exploration.
+- id: fig5.6.exhaustive_faster
+  value: "the pseudo-exhaustive method converges in fewer episodes than the pseudo-stochastic method"
+  unit: ""
+  source: §5.3.2
+  kind: qualitative
+  tolerance: null
+  note: Tested on the mean convergence episode over seeds, with a Welch t-test reported in the detail.
+
+# ---------------------------------------------------------------- §5.6-5.7 design numbers
+- id: sec5.7.n_rules
+  value: 66
+  unit: rules
+  source: §5.7 (6 MFs for v_o × 11 for d_o)
+  kind: exact
+  tolerance: 0
+  note: §5.6.1 says 6 MFs for d_o and 6 for v_o (36 rules); §5.7 says 66. We use 11 × 6 = 66 (inventory C7).
+
+# ---------------------------------------------------------------- §5.8a Fig 5.12
+- id: fig5.12a.success
+  value: 27.1
+  unit: "%"
+  source: §5.8a, Fig 5.12(a)
+  kind: stochastic
+  tolerance: 5
+  missing_information: the number of training episodes of each panel, the initial distance, the training speed
+    distribution, the MF ranges and the SOFQL density parameter are not given
+- id: fig5.12b.success
+  value: 41.8
+  unit: "%"
+  source: §5.8a, Fig 5.12(b)
+  kind: stochastic
+  tolerance: 5
+  missing_information: the number of training episodes of each panel (and the other settings listed for fig5.12a)
+    are not given
+- id: fig5.12c.success
+  value: 49.2
+  unit: "%"
+  source: §5.8a, Fig 5.12(c)
+  kind: stochastic
+  tolerance: 5
+  missing_information: the number of training episodes of each panel (and the other settings listed for fig5.12a)
+    are not given
+- id: fig5.12d.success
+  value: 31
+  unit: "%"
+  source: §5.8a, Fig 5.12(d)
+  kind: stochastic
+  tolerance: 5
+  missing_information: the number of training episodes of each panel (and the other settings listed for fig5.12a)
+    are not given
+- id: fig5.12.depends_on_episodes
+  value: "the success rate depends on the number of training episodes, and more episodes do not always help (27.1, 41.8, 49.2, then 31 %)"
+  unit: ""
+  source: §5.8a
+  kind: qualitative
+  tolerance: null
+  note: Tested as - over seeds, the mean success rate at the last checkpoint differs from the first one, and at least
+    one seed's success rate drops between two successive checkpoints.
+- id: fig5.12.v_threshold
+  value: 1.1
+  unit: m/s
+  source: §5.8a (printed '1.1m')
+  kind: exact
+  tolerance: 0.1
+  note: Speed above which 'no solution exists', printed with unit m and outside the tested range (0, 0.3) m/s
+    (inventory C11). Ours - the largest speed up to which every constant speed admits a step sequence, exhaustive
+    search over the five §5.7 step lengths, T = 1 s, obstacle 0.2 m, d0 = 2 m.
+- id: fig5.12.threshold_exists
+  value: "above a threshold speed no solution exists"
+  unit: ""
+  source: §5.8a, §5.9 ('maximum obstacle velocity according to the size of the obstacle')
+  kind: qualitative
+  tolerance: null
+
+# ---------------------------------------------------------------- §5.8b Fig 5.13
+- id: fig5.13a.success
+  value: 67.4
+  unit: "%"
+  source: §5.8b, Fig 5.13(a) (obstacle 0.15 m)
+  kind: stochastic
+  tolerance: 5
+  note: Training length not given; ours uses the last checkpoint of Fig 5.12 (800 episodes in full mode).
+- id: fig5.13b.success
+  value: 25.7
+  unit: "%"
+  source: §5.8b, Fig 5.13(b) (obstacle 0.35 m)
+  kind: stochastic
+  tolerance: 5
+  note: As fig5.13a.success.
+- id: fig5.13.size_trend
+  value: "the success rate falls as the obstacle grows (67.4 % at 0.15 m, at most 49.2 % at 0.2 m, 25.7 % at 0.35 m)"
+  unit: ""
+  source: §5.8b
+  kind: qualitative
+  tolerance: null
+
+# ---------------------------------------------------------------- §5.8c Fig 5.14
+- id: fig5.14.success
+  value: 81
+  unit: "%"
+  source: §5.8c (speed 0.12 m/s + U[0, 0.35] m/s, obstacle 0.13 m, ~1000 episodes)
+  kind: stochastic
+  tolerance: 5
+  note: Printed as 'approximately 81 %'. Whether the random part is redrawn per step or per episode is not said;
+    ours redraws it at every step (the unpredictable case).
+- id: fig5.14.shorter_before_crossing
+  value: "the step length decreases just before the step over the obstacle"
+  unit: ""
+  source: §5.8c, Fig 5.14
+  kind: qualitative
+  tolerance: null
+  note: Tested on successful greedy episodes - share in which the step before the crossing step is shorter than the
+    mean of the earlier steps.
+
+# ---------------------------------------------------------------- §5.8D Table 5.1 (random speed, d0 = 2.0 m)
+- id: tab5.1.n_steps
+  value: 6
+  unit: steps
+  source: Table 5.1
+  kind: stochastic
+  tolerance: 1
+  note: Ours - mean number of steps of successful greedy episodes over seeds and test episodes.
+- id: tab5.1.only_last_raised
+  value: "only the last step raises the maximum height (0.06 m, then 0.15 m); length and duration adapt on every step"
+  unit: ""
+  source: Table 5.1 and the text after it
+  kind: qualitative
+  tolerance: null
+- id: tab5.1.h1
+  value: 0.06
+  unit: m
+  source: Table 5.1, step 1, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode; the obstacle height and size, the random speed sequence and the seed are
+    not given
+- id: tab5.1.h2
+  value: 0.06
+  unit: m
+  source: Table 5.1, step 2, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.h3
+  value: 0.06
+  unit: m
+  source: Table 5.1, step 3, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.h4
+  value: 0.06
+  unit: m
+  source: Table 5.1, step 4, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.h5
+  value: 0.06
+  unit: m
+  source: Table 5.1, step 5, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.h6
+  value: 0.15
+  unit: m
+  source: Table 5.1, step 6, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.T1
+  value: 0.25
+  unit: s
+  source: Table 5.1, step 1, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.T2
+  value: 0.23
+  unit: s
+  source: Table 5.1, step 2, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.T3
+  value: 0.4
+  unit: s
+  source: Table 5.1, step 3, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.T4
+  value: 0.35
+  unit: s
+  source: Table 5.1, step 4, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.T5
+  value: 0.23
+  unit: s
+  source: Table 5.1, step 5, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.T6
+  value: 0.23
+  unit: s
+  source: Table 5.1, step 6, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.L1
+  value: 0.45
+  unit: m
+  source: Table 5.1, step 1, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.L2
+  value: 0.47
+  unit: m
+  source: Table 5.1, step 2, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.L3
+  value: 0.475
+  unit: m
+  source: Table 5.1, step 3, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.L4
+  value: 0.48
+  unit: m
+  source: Table 5.1, step 4, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.L5
+  value: 0.37
+  unit: m
+  source: Table 5.1, step 5, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+- id: tab5.1.L6
+  value: 0.485
+  unit: m
+  source: Table 5.1, step 6, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.1.h1)
+
+# ---------------------------------------------------------------- §5.8D Table 5.2 (constant speed, d0 = 1.0 m)
+- id: tab5.2.n_steps
+  value: 3
+  unit: steps
+  source: Table 5.2
+  kind: stochastic
+  tolerance: 1
+  note: The constant speed is not given; ours uses 0.15 m/s (mean of successful greedy episodes over seeds).
+- id: tab5.2.fewer_steps
+  value: "with the smaller initial distance (1.0 m instead of 2.0 m) fewer corrected steps suffice"
+  unit: ""
+  source: §5.8D, after Table 5.2
+  kind: qualitative
+  tolerance: null
+- id: tab5.2.height_not_raised
+  value: "the maximum height stays at 0.06 m on all three steps, including the step over the obstacle"
+  unit: ""
+  source: Table 5.2
+  kind: qualitative
+  tolerance: null
+  note: Conflicts with the Table 5.1 logic (the crossing step raises the height); holds only if the obstacle is lower
+    than the 0.06 m arc.
+- id: tab5.2.h1
+  value: 0.06
+  unit: m
+  source: Table 5.2, step 1, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode; the obstacle speed, height and size and the seed are not given
+- id: tab5.2.h2
+  value: 0.06
+  unit: m
+  source: Table 5.2, step 2, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode (see tab5.2.h1)
+- id: tab5.2.h3
+  value: 0.06
+  unit: m
+  source: Table 5.2, step 3, Max Height
+  kind: stochastic
+  tolerance: 0.01
+  missing_information: one sample episode (see tab5.2.h1)
+- id: tab5.2.T1
+  value: 0.28
+  unit: s
+  source: Table 5.2, step 1, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.2.h1)
+- id: tab5.2.T2
+  value: 0.12
+  unit: s
+  source: Table 5.2, step 2, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.2.h1)
+- id: tab5.2.T3
+  value: 0.22
+  unit: s
+  source: Table 5.2, step 3, Time step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.2.h1)
+- id: tab5.2.L1
+  value: 0.53
+  unit: m
+  source: Table 5.2, step 1, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.2.h1)
+- id: tab5.2.L2
+  value: 0.38
+  unit: m
+  source: Table 5.2, step 2, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.2.h1)
+- id: tab5.2.L3
+  value: 0.55
+  unit: m
+  source: Table 5.2, step 3, Length step
+  kind: stochastic
+  tolerance: 0.05
+  missing_information: one sample episode (see tab5.2.h1)
+
+# ---------------------------------------------------------------- §5.9 summary claims
+- id: sec5.9.fewer_iterations
+  value: "the sample database of SOFQL greatly reduces the iterations needed to converge compared with classic Q-learning"
+  unit: ""
+  source: §5.9 (also §5.2.5 c)
+  kind: qualitative
+  tolerance: null
+  note: Tested as - mean episodes to reach an 80 % greedy success rate on the Fig 5.12 task, SOFQL below tabular
+    Q-learning on the same 11 × 6 grid (and below FQL).
+- id: sec5.9.sofql_vs_fql
+  value: "SOFQL reaches a given success rate in fewer episodes than FQL without the database"
+  unit: ""
+  source: §5.2.5 ('convergence is obtained with less repetition')
+  kind: qualitative
+  tolerance: null
+- id: sec5.9.random_exploration_privileged
+  value: "P_ε = 0.1 privileges random exploration during learning"
+  unit: ""
+  source: §5.7
+  kind: qualitative
+  tolerance: null
+  note: Only true if P_ε is the probability of the greedy action (inventory C14). We read P_ε as the usual ε-greedy
+    random-action probability, under which the claim is false by definition; both readings (ε = 0.1 and ε = 0.9)
+    are trained and their success rates are given in the detail.
