@@ -20,16 +20,17 @@
   unit: "%"
   source: Table 4.1
   kind: stochastic
-  tolerance: 0.29
-  note: Eq 4.37 (a relative RMS error) over the 100 training samples, mean over seeds. Epochs, β and the sample law
-    are not given, so the tolerance is half the printed value (rule applied to both E_square rows).
+  tolerance: 0.058
+  note: Eq 4.37 (a relative RMS error) over the 100 training samples, mean over seeds. The value is printed to two
+    significant figures; we accept ±10 % of it (rule applied to both E_square rows). Epochs, β and the evaluation
+    set are not given.
 - id: tab4.1.FSIN.E_square
   value: 5.9
   unit: "%"
   source: Table 4.1
   kind: stochastic
-  tolerance: 2.95
-  note: As tab4.1.SIN.E_square (tolerance = half the printed value).
+  tolerance: 0.59
+  note: As tab4.1.SIN.E_square (tolerance = 10 % of the printed value).
 - id: tab4.1.memory_ratio
   value: 10
   unit: "×"

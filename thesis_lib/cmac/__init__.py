@@ -35,7 +35,7 @@ table_size=None, clip=False, seed=0)``
     ``gradients(x, y)`` returns the analytic gradients (checked against finite differences in tests).
 
 ``HCFCMAC(n_clusters, low, high, dims=None, n_outputs=1, phi=0.5, neighbourhood=0.2, width=1.0,
-lr_rf=0.0, memory="dense"|"sparse", clip=False)``
+lr_rf=0.0, memory="dense"|"sparse", clip=False, init_bins=None)``
     Eqs 4.8–4.31. ``fit_quantisation(X, y)`` runs the per-dimension hierarchical clustering (initial
     clusters = distinct input values, V = mean output (4.10), R = midpoint (corrected 4.11), cost 4.12
     with φ1 = phi, φ2 = 1 - phi on normalised ΔV and ΔR, merge the cheapest adjacent pair until
@@ -48,8 +48,21 @@ lr_rf=0.0, memory="dense"|"sparse", clip=False)``
     the gradients. With flat fields and w^σ = 1 it is the neighbourhood mean 4.31, and with only the
     winner active it is the lookup table 4.26–4.28. ``fit(X, y, ...)`` builds the quantisation if needed
     and then learns; ``partial_fit(x, y)`` learns online once the quantisation exists (the arm use
-    case); ``memory="sparse"`` stores only touched cells. ``gradients(x, y)`` as for FuzzyCMAC.
-    ``cluster_1d(x, y, n_clusters, phi, ...)`` is the bare clustering routine (returns merge history).
+    case); ``memory="sparse"`` stores only touched cells. ``gradients(x, y)`` -> (active ids, ∂E/∂row)
+    with rows laid out as ``layout`` = {"w_m", "w_sigma", "centre", "width"} slices.
+    ``active(X)`` -> (ids, mask) of the neighbourhood; ``activation_weights(X)`` -> (ids, q) with
+    q = α w^σ / Σ α w^σ (one w^m step contracts the error iff lr < 2/Σq²).
+    ``HCFCMAC.uniform(n_clusters, low, high, ...)`` / ``set_centroids(list)``: fixed (e.g. uniform) axes,
+    no clustering. ``init_bins=B`` pre-groups each input into B equal-width bins before clustering
+    (eq 4.9 makes one initial cluster per distinct value, which degenerates for continuous random
+    multi-dimensional inputs -- use init_bins ≈ 2·M̂ there, or build the axes from gridded data).
+    ``cluster_1d(x, y, n_clusters, phi, low, high, init_bins=None)`` is the bare clustering routine
+    (returns a ``Clustering1D`` with centroids, values, boundaries and the merge history).
+
+Notes for online use (arm / biped): build the model, call ``fit_quantisation`` (HCFCMAC) on an initial
+batch, then stream ``partial_fit(x, y, lr)``; use ``memory="sparse"`` for large virtual tables and
+``clip=True`` if the state can leave the declared domain. ``AlbusCMAC.active_cells`` / ``n_touched`` and
+``HCFCMAC.n_touched`` give the occupancy needed for Table 4.3-style "trained cells" counts.
 
 Metrics (``thesis_lib.cmac.metrics``): ``tae`` (4.39), ``rmse`` (4.40), ``relative_rms_error`` (4.37;
 ``e_square`` is an alias -- it is a relative RMS error, not a mean squared error).
@@ -58,28 +71,21 @@ Memories (``thesis_lib.cmac.memory``): ``DenseMemory``, ``HashedMemory``, ``Spar
 """
 
 from .albus import AlbusCMAC, CellGeometry, cell_geometry, memory_size
+from .fuzzy import FuzzyCMAC
+from .hcfcmac import HCFCMAC, Clustering1D, cluster_1d
 from .metrics import e_square, relative_rms_error, rmse, tae
 
 __all__ = [
     "AlbusCMAC",
     "CellGeometry",
+    "Clustering1D",
+    "FuzzyCMAC",
+    "HCFCMAC",
     "cell_geometry",
-    "memory_size",
+    "cluster_1d",
     "e_square",
+    "memory_size",
     "relative_rms_error",
     "rmse",
     "tae",
 ]
-
-try:  # the fuzzy models are added in separate modules
-    from .fuzzy import FuzzyCMAC  # noqa: F401
-
-    __all__.append("FuzzyCMAC")
-except ImportError:  # pragma: no cover
-    pass
-try:
-    from .hcfcmac import HCFCMAC, cluster_1d  # noqa: F401
-
-    __all__ += ["HCFCMAC", "cluster_1d"]
-except ImportError:  # pragma: no cover
-    pass

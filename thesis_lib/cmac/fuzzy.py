@@ -120,6 +120,10 @@ class FuzzyCMAC:
         _, _, y, _ = self._forward(self._inputs(X))
         return y[:, 0] if self.n_outputs == 1 else y
 
+    def normalised_activations(self, X) -> np.ndarray:
+        """p_j(x) = α_j / Σ α, shape (n, n_cells)."""
+        return self._forward(self._inputs(X))[0]
+
     # -------------------------------------------------------------- gradients
     def gradients(self, x, y) -> dict[str, np.ndarray]:
         """∂E/∂θ for E = ½‖y_d − y(x)‖² at one sample, for all parameters (analytic, eqs above)."""

@@ -450,6 +450,17 @@ class HCFCMAC:
         y = self._forward_rows(X, P, mask)[1]
         return y[:, 0] if self.n_outputs == 1 else y
 
+    def activation_weights(self, X) -> tuple[np.ndarray, np.ndarray]:
+        """Active cell ids (n, K) and their normalised weights q = α w^σ / Σ α w^σ (n, K; 0 where inactive).
+
+        One w^m step at x changes y(x) by lr·e·Σ q², so per-sample learning of w^m contracts the error
+        iff 0 < lr < 2/Σ q² (see the ch04 notebook)."""
+        self._require_axes()
+        X = self._inputs(X)
+        ids, mask = self._active(X)
+        q = self._forward_rows(X, self.memory.read(ids), mask)[0]
+        return ids, np.where(mask, q, 0.0)
+
     def _grads(self, X, Y, P, mask):
         """Gradient of E = ½‖e‖² w.r.t. the rows in P, shape like P (masked entries 0)."""
         q, y, wm, ws, m, s = self._forward_rows(X, P, mask)

@@ -526,7 +526,7 @@ def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float =
         g = sub.groupby(measure).RMSE_test
         med = g.median()
         c = _color(k)
-        ax.plot(med.index, med.values, "-o", ms=3, color=c, label=k, ls="--" if k == "HC-uniform" else "-")
+        ax.plot(med.index, med.values, marker="o", ms=3, color=c, label=k, ls="--" if k == "HC-uniform" else "-")
         ax.fill_between(med.index, g.min().values, g.max().values, color=c, alpha=0.15)
     ax.axhline(target, color="k", lw=0.8, ls=":", label=f"target RMSE {target:g}")
     ax.set(xscale="log", yscale="log", xlabel=f"memory: {'adjustable numbers' if measure == 'adjustable' else 'cells'}",
@@ -537,24 +537,25 @@ def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float =
 
 
 @register("fig4.x_lr", kind="figure", chapter=4, title="Learning-rate range: convergence and divergence")
-def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None) -> Figure:
-    seeds = config.seeds(quick=2, full=3) if seeds is None else list(seeds)
+def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None, cap: float = 10.0) -> Figure:
+    seeds = config.seeds(quick=2, full=5) if seeds is None else list(seeds)
     sweep = lr_sweep("1d", seeds, LR_GRID) if sweep is None else sweep
     fig, ax = plotting.subplots(figsize=(6.4, 3.8))
     for k, sub in sweep.groupby("model", sort=False):
         g = sub.groupby("lr")
-        med = g.RMSE.median().replace(np.inf, np.nan)
+        med = g.RMSE.median().replace(np.inf, np.nan).fillna(cap).clip(upper=cap)
         c = _color(k)
         ax.plot(med.index, med.values, "-o", ms=3, color=c, label=k)
         div = g.diverged.mean()
-        for lr, frac in div.items():
-            if frac > 0:
-                ax.plot([lr], [ax.get_ylim()[1] if np.isnan(med.get(lr, np.nan)) else med[lr]], "x", color=c, ms=9)
-    ax.axvline(2.0, color="k", lw=0.8, ls=":", label="β = 2 (LMS stability limit)")
-    ax.set(xscale="log", yscale="log", xlabel="learning rate β / L_r (-)",
-           ylabel="training RMSE after 20 iterations (-)", title="1-D: where learning converges (× = diverged)")
-    ax.legend(fontsize=8)
-    plotting.stamp(fig, seeds=seeds)
+        bad = div[div > 0].index
+        ax.plot(bad, [cap] * len(bad), "x", color=c, ms=9, mew=2)
+    ax.axvline(2.0, color="k", lw=0.8, ls=":", label="β = 2 (CMAC/LMS limit)")
+    ax.axhline(cap, color="0.6", lw=0.6)
+    ax.set(xscale="log", yscale="log", xlabel="learning rate β / L_r (-)", ylim=(1e-3, 3 * cap),
+           ylabel=f"training RMSE after 20 iterations (-), capped at {cap:g}",
+           title="1-D: where learning converges (× = diverged in ≥ 1 seed)")
+    ax.legend(fontsize=8, loc="upper left")
+    plotting.stamp(fig, seeds=seeds, extra="median over seeds")
     return fig
 
 
