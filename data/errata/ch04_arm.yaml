@@ -20,7 +20,7 @@
   choice: "variable Δθ (SymPy check of the gradient); α = 1, β = 1e-6; 'gradient' variant with step 1/(α‖J‖² + β) as printed, default 'newton' variant Δθ ← Δθ − (αJᵀJ + βI)⁻¹∇U (same fixed point, 3 iterations)"
   checked_in: ch04_arm_control.ipynb
 - where: text after eq 4.48 (S and C abbreviations)
-  printed: "S_1234 = sin(q1 + q1 + q3 + q4), C_12345 = cos(q1 + q2 + q3) …" (the C definitions are repeated six times with wrong arguments)
+  printed: "S_1234 = sin(q1 + q1 + q3 + q4); C_12345 = cos(q1 + q2 + q3), with the C definitions repeated six times with wrong arguments"
   problem: typos in the cumulative sums
   choice: "S_{1..i} = sin(q1 + … + qi), C_{1..i} = cos(q1 + … + qi), the only reading consistent with eqs 4.51-4.52 (SymPy check)"
   checked_in: ch04_arm_control.ipynb
@@ -35,7 +35,7 @@
   choice: "standard DH A_i = Rot_z(θ)Trans_z(d)Trans_x(a)Rot_x(α): the base row maps the DH plane to X-(−Z) and the −π/2 offset turns the DH angle (from x) into the thesis angle (from vertical); the product equals eq 4.48 to 1e-12 (test)"
   checked_in: ch04_arm_control.ipynb
 - where: §4.6.4 prose vs eq 4.53 (inventory C1)
-  printed: "centred at (0.47, 0.56)" vs "Y_d = 0.23 + 0.25 sin(wt)"
+  printed: "centred at (0.47, 0.56) in the prose; Y_d = 0.23 + 0.25 sin(wt) in the equation"
   problem: two different circle centres
   choice: the equation's centre (0.47, 0.23); the explorer lets the reader move it
   checked_in: ch04_arm_control.ipynb
@@ -45,7 +45,7 @@
   choice: "ω as printed (period 4.184 s); Δt = period/400 ≈ 10.5 ms so that eq 4.55 sums an integer number of samples"
   checked_in: ch04_arm_control.ipynb
 - where: §4.6.5c and Fig 4.11 (inventory C4)
-  printed: "input dimension is equal to 5" vs inputs θ^t (5) and ΔX_d^{t+1} (2)
+  printed: "input dimension is equal to 5 (§4.6.5c), while Fig 4.11 has inputs θ^t (5 values) and ΔX_d^{t+1} (2 values)"
   problem: 5 or 7 inputs; the 5-D output handling is unspecified
   choice: "the network quantises the 5 joint angles; each cell stores an affine local inverse model [G | b] (15 outputs) and ΔX enters linearly: Δθ = G(θ)ΔX + b(θ)"
   checked_in: ch04_arm_control.ipynb
@@ -65,7 +65,7 @@
   choice: added the mean and max norm error (eq 4.54) of a closed-loop test as the accuracy columns
   checked_in: ch04_arm_control.ipynb
 - where: §4.6.5a-b, 'iteration', 'training', 'cycle'
-  printed: "after 100 iterations", "after 1000 trainings", "number of cycles = 100, 1000, 3000"
+  printed: "after 100 iterations; after 1000 trainings; number of cycles = 100, 1000, 3000"
   problem: the unit of training is not defined
   choice: one cycle = one pass over the samples of one period of the circle (400 samples)
   checked_in: ch04_arm_control.ipynb
