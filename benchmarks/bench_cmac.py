@@ -137,10 +137,22 @@ def bench_throughput(n: int, epochs_loop: int, epochs_vec: int, repeats: int = 3
         rate[name] = n * ep / t
         print(f"{name:50s} {ep:6d} {t:8.3f} {rate[name]:12.3g} {err:10.4f}")
     v = rate[rows[0][0]]
-    print(f"speed-up of AlbusCMAC.fit over the Python loop:        {v / rate[rows[2][0]]:8.1f}x (target >= 50x)")
-    print(f"speed-up of AlbusCMAC.fit over the tiles3-style coder: {v / rate[rows[3][0]]:8.1f}x")
-    print("(the vectorised rule averages corrections per cell, so it needs more epochs than per-sample LMS to")
-    print(" reach the same error: compare the test RMSE column; the speed-up is per sample processed)")
+    print(f"throughput ratio AlbusCMAC.fit / Python loop:        {v / rate[rows[2][0]]:8.1f}x (target >= 50x)")
+    print(f"throughput ratio AlbusCMAC.fit / tiles3-style coder: {v / rate[rows[3][0]]:8.1f}x")
+
+    # same accuracy: the epoch-averaged rule needs more epochs than sequential LMS, so also compare the
+    # wall time of one fit() call with just enough epochs to reach the test RMSE of the Python loop
+    curve: list[float] = []
+    AlbusCMAC(q, nl, low, high).fit(X, y, epochs=500, lr=1.0,
+                                     callback=lambda ep, mm: curve.append(rmse(yt, mm.predict(xt))))
+    k = next((i + 1 for i, e in enumerate(curve) if e <= err_loop), None)
+    if k is None:
+        print("AlbusCMAC.fit did not reach the loop's accuracy within 500 epochs")
+    else:
+        t_acc, _ = best_time(lambda: AlbusCMAC(q, nl, low, high).fit(X, y, epochs=k, lr=1.0))
+        print(f"same accuracy (test RMSE <= {err_loop:.4f}): AlbusCMAC.fit needs {k} epochs, {t_acc:.4f} s, vs "
+              f"Python loop {t_loop:.3f} s ({t_loop / t_acc:.1f}x) and tiles3-style {t_tile:.3f} s "
+              f"({t_tile / t_acc:.1f}x)")
 
 
 # ------------------------------------------------------------------------------------------------

@@ -148,3 +148,26 @@ def test_metrics():
         e_square(np.zeros(3), p)
     with pytest.raises(ValueError):
         rmse(y, p[:2])
+
+
+def test_vectorised_fit_equals_reference_epoch_average():
+    """fit(batch_size=None) == the epoch-averaged rule written as an explicit loop."""
+    rng = np.random.default_rng(11)
+    X = rng.uniform(0, 1, 40)
+    y = np.cos(5 * X)
+    m = AlbusCMAC(0.03, 5, 0, 1)
+    m.fit(X, y, epochs=3, lr=0.7)
+    ref = AlbusCMAC(0.03, 5, 0, 1)
+    ids = ref.active_cells(X)
+    w = np.zeros(ref.n_virtual)
+    for _ in range(3):
+        e = y - w[ids].sum(axis=1)
+        acc = np.zeros_like(w)
+        cnt = np.zeros_like(w)
+        for s in range(len(X)):
+            for c in ids[s]:
+                acc[c] += e[s]
+                cnt[c] += 1
+        hit = cnt > 0
+        w[hit] += 0.7 / 5 * acc[hit] / cnt[hit]
+    np.testing.assert_allclose(m.memory.data[:, 0], w, atol=1e-12)

@@ -17,7 +17,8 @@ Eq 3.2: for one sample with error ``e = y - a(x)·w`` each active cell receives 
 
 ``fit(batch_size=None)`` is the vectorised *epoch-averaged* variant: all errors of an epoch are
 computed with the same weights and each cell receives ``β/N_l`` times the **mean** error of the
-samples that activate it (NumPy ``bincount`` scatter-add). Per-sample LMS would instead apply the
+samples that activate it. The scatter-add is done with a sparse association matrix ``A`` (SciPy CSR,
+one row per sample with its N_l ones): ``W += β/N_l · (Aᵀ(Y − A W)) / counts``. Per-sample LMS would instead apply the
 updates one after the other (each sample sees the weights already changed by the previous one) and
 a cell hit by ``h`` samples moves by the sum of ``h`` sequential corrections. Averaging keeps the
 per-cell step bounded by one LMS step, so the batch rule is stable for the same ``β`` range
@@ -32,6 +33,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sps
 
 from . import _validate as V
 from .memory import CellMemory, HashedMemory, make_memory
@@ -254,9 +256,9 @@ class AlbusCMAC:
         rows = self.memory.rows(self._ids(self.quantize(X)), insert=True)  # (n, N_l), fixed during fit
         data = self.memory.data
         nl = self.n_layers
-        if bs >= n:  # precompute the compaction once for the full-batch path
-            uniq, inv = np.unique(rows.ravel(), return_inverse=True)
-            counts = np.bincount(inv, minlength=uniq.size)
+        if bs >= n:
+            self._fit_full_batch(rows, Y, epochs, lr, callback)
+            return self
         for ep in range(epochs):
             order = rng.permutation(n) if shuffle else np.arange(n)
             if bs == 1:
@@ -264,8 +266,6 @@ class AlbusCMAC:
                     r = rows[s]
                     e = Y[s] - data[r].sum(axis=0)
                     np.add.at(data, r, (lr / nl) * e)
-            elif bs >= n:
-                self._batch_step(rows, Y, uniq, inv, counts, lr)
             else:
                 for start in range(0, n, bs):
                     idx = order[start : start + bs]
@@ -275,6 +275,33 @@ class AlbusCMAC:
             if callback is not None:
                 callback(ep, self)
         return self
+
+    def _fit_full_batch(self, rows: np.ndarray, Y: np.ndarray, epochs: int, lr: float, callback) -> None:
+        """Epoch-averaged rule with a sparse association matrix A (n × touched cells):
+        ``E = Y − A W``, ``W += (lr/N_l) · (Aᵀ E) / counts`` -- the vectorised scatter-add."""
+        n, nl = rows.shape
+        data = self.memory.data
+        flat = rows.ravel()
+        if data.shape[0] <= 8 * flat.size:  # compaction without sorting: bincount + lookup table
+            full = np.bincount(flat, minlength=data.shape[0])
+            uniq = np.flatnonzero(full)
+            lut = np.empty(data.shape[0], dtype=np.int64)
+            lut[uniq] = np.arange(uniq.size)
+            inv = lut[flat]
+            counts = full[uniq].astype(float)[:, None]
+        else:
+            uniq, inv = np.unique(flat, return_inverse=True)
+            counts = np.bincount(inv, minlength=uniq.size).astype(float)[:, None]
+        A = sps.csr_matrix((np.ones(inv.size), inv, np.arange(0, inv.size + 1, nl)), shape=(n, uniq.size))
+        AT = A.T  # CSC view, no copy
+        W = data[uniq].copy()
+        scale = (lr / nl) / counts
+        for ep in range(epochs):
+            W += scale * (AT @ (Y - A @ W))
+            if callback is not None:
+                data[uniq] = W
+                callback(ep, self)
+        data[uniq] = W
 
     def _batch_step(self, rows, Y, uniq, inv, counts, lr) -> None:
         data = self.memory.data

@@ -31,6 +31,8 @@ DefaultFn = Callable[[np.ndarray], np.ndarray]
 
 #: Largest dense table we agree to allocate (cells); beyond it use ``memory="sparse"`` or ``"hashed"``.
 MAX_DENSE_CELLS = 20_000_000
+#: Virtual tables up to this size track touched cells with a boolean mask (else with a Python set).
+MAX_MASK_CELLS = 20_000_000
 
 
 def splitmix64(ids: np.ndarray, seed: int = 0) -> np.ndarray:
@@ -56,6 +58,8 @@ class CellMemory:
         self.n_virtual = int(n_virtual)
         self.width = int(width)
         self._default = default
+        # touched virtual cells: a boolean mask when the virtual table is small enough, else a set
+        self._touched_mask = np.zeros(self.n_virtual, dtype=bool) if self.n_virtual <= MAX_MASK_CELLS else None
         self._touched_virtual: set[int] = set()
 
     # -- defaults -----------------------------------------------------------------
@@ -87,7 +91,11 @@ class CellMemory:
         np.add.at(self.data, rows.ravel(), values)
 
     def mark_touched(self, ids: np.ndarray) -> None:
-        self._touched_virtual.update(np.unique(np.asarray(ids, dtype=np.int64)).tolist())
+        ids = np.asarray(ids, dtype=np.int64)
+        if self._touched_mask is not None:
+            self._touched_mask[ids.ravel()] = True
+        else:
+            self._touched_virtual.update(np.unique(ids).tolist())
 
     @property
     def n_cells(self) -> int:
@@ -97,9 +105,13 @@ class CellMemory:
     @property
     def n_touched(self) -> int:
         """Number of distinct virtual cells ever written."""
+        if self._touched_mask is not None:
+            return int(np.count_nonzero(self._touched_mask))
         return len(self._touched_virtual)
 
     def touched_ids(self) -> np.ndarray:
+        if self._touched_mask is not None:
+            return np.flatnonzero(self._touched_mask).astype(np.int64)
         return np.array(sorted(self._touched_virtual), dtype=np.int64)
 
     def _check_ids(self, ids: np.ndarray) -> None:
@@ -203,7 +215,7 @@ class SparseMemory(CellMemory):
                 self._index.update(zip(new_ids.tolist(), new_rows.tolist(), strict=True))
                 urows[missing] = new_rows
                 self._size += new_ids.size
-            self._touched_virtual.update(uniq.tolist())
+            self.mark_touched(uniq)
         return urows[inv].reshape(ids.shape)
 
     def _grow(self, needed: int) -> None:

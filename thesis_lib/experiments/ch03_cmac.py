@@ -76,7 +76,7 @@ def fig3_3(seeds=None, state=(1, 1)) -> Figure:
                 on = name in active
                 ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor="#ffd966" if on else colors[layer],
                                        edgecolor="k", lw=1.5 if on else 0.8))
-                ax.text((x0 + x1) / 2, (y0 + y1) / 2, name, ha="center", va="center", fontsize=12,
+                ax.text((x0 + x1) / 2, y0 + 0.75 * (y1 - y0), name, ha="center", va="center", fontsize=12,
                         weight="bold" if on else "normal")
         ax.plot(state[0] + 0.5, state[1] + 0.5, "r*", ms=14, label=f"state (v1, v2) = {tuple(state)}")
         ax.set_xticks(np.arange(5))
