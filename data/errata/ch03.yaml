@@ -1,6 +1,6 @@
 # Chapter 3 errata, §3.1-3.2 (CMAC). Schema: docs/CONTRACT.md.
 - where: §3.2.1, selection vector of the (v1, v2) = (1, 1) example
-  printed: "[1 0 0 0 0 0 1 1 0 0 0] for the 12 hypercubes [Aa Ab Ba Bb Cc Cd Dc Dd Ee Ef Fe Ff]"
+  printed: "selection vector [1 0 0 0 0 0 1 1 0 0 0], hypercube list Aa ... Ff (12 names)"
   problem: the vector has 11 entries for 12 hypercubes, and its ones fall on Aa, Dc, Dd instead of the named Aa, Dd, Ee
   choice: "computed from a real two-input CMAC (4 levels, N_l = 3): [1 0 0 0 0 0 0 1 1 0 0 0], 12 entries, 3 ones"
   checked_in: ch03_cmac_qlearning.ipynb

@@ -38,7 +38,7 @@
   choice: implemented the derived rule with (Σαw^σ)^2; the Δσ rule is called 4.25b
   checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
 - where: eq 4.22
-  printed: "The learning rate is given in equation below: E_r = y^d - y"
+  printed: "E_r = y^d - y, introduced as the learning rate"
   problem: E_r is the output error, not a learning rate (C22)
   choice: E_r is the error; the learning rate is L_r
   checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
@@ -83,7 +83,7 @@
   choice: 200 (1-D) / 400 (2-D) random samples, budgets matched in adjustable numbers, learning rate 0.5 for all
   checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
 - where: §4.1 (also §1, inventory C21)
-  printed: "the learning process ... always converges when the learning rate is within a theoretical range"
+  printed: "learning ... always converges ... within a theoretical range"
   problem: neither the range nor a proof is given
   choice: derived a per-sample bound for the w^m rule (0 < L_r < 2/Σq_j^2) and swept the learning rates
   checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
