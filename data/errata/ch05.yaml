@@ -43,7 +43,8 @@
   checked_in: ch05_footstep_planning.ipynb
 - where: eq 5.5 (Boltzmann)
   printed: "exp(Q(s, a)/T) / Σ_b exp(Q(s, a)/T)"
-  problem: the denominator repeats Q(s, a); the probabilities would not sum to one
+  problem: the denominator repeats Q(s, a), so it equals |A| exp(Q(s, a)/T) and every action gets probability 1/|A|
+    whatever Q and T are - the rule would never prefer good actions
   choice: denominator Σ_b exp(Q(s, b)/T), computed with the maximum subtracted (tested - sums to 1, greedy as T -> 0)
   checked_in: ch05_footstep_planning.ipynb
 - where: eqs 5.6-5.8
@@ -119,7 +120,7 @@
   printed: '"the Q matrix is trained for different number of episodes"; size "0.2" without unit'
   problem: panel episode counts, initial distance, training speed law and obstacle height are missing (inventory C11, C12)
   choice: d0 = 2.0 m (the Table 5.1 value), training speeds U(0, 0.3) m/s, flat obstacle 0.2 m; panels (a)-(d) at 50,
-    100, 200, 800 episodes in full mode; the four thesis success rates are shown beside ours as not reproducible
+    100, 200, 600 episodes in full mode; the four thesis success rates are shown beside ours as not reproducible
   checked_in: ch05_footstep_planning.ipynb
 - where: §5.8c, random velocity
   printed: "sum of a constant value that equals to 0.12 m/s and random velocity value included in [0...0.35] m/s"

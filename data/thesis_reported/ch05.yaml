@@ -129,7 +129,7 @@
   source: §5.8b, Fig 5.13(a) (obstacle 0.15 m)
   kind: stochastic
   tolerance: 5
-  note: Training length not given; ours uses the last checkpoint of Fig 5.12 (800 episodes in full mode).
+  note: Training length not given; ours uses the last checkpoint of Fig 5.12 (600 episodes in full mode).
 - id: fig5.13b.success
   value: 25.7
   unit: "%"

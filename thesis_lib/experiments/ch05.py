@@ -250,14 +250,14 @@ def learning_runs(cfg: StepOverConfig = CFG_5_12, learner: str = "sofql", seeds:
 
 
 def default_checkpoints() -> tuple[int, ...]:
-    last = config.pick(quick=200, full=800)
+    last = config.pick(quick=200, full=600)
     step = config.pick(quick=25, full=25)
     return tuple(range(step, last + 1, step))
 
 
 def panel_episodes() -> tuple[int, ...]:
     """Training lengths of the four panels of Fig 5.12 (not given by the thesis)."""
-    return config.pick(quick=(25, 50, 100, 200), full=(50, 100, 200, 800))
+    return config.pick(quick=(25, 50, 100, 200), full=(50, 100, 200, 600))
 
 
 def curves(runs: list[dict[str, Any]]) -> pd.DataFrame:

@@ -9,7 +9,8 @@ broken uniformly at random (with an all-zero initial Q table a fixed tie-break w
 * pseudo-exhaustive — the best action with probability ``P``, otherwise the action tried least recently
   in that state (never-tried actions first, lowest index among equals).
 * Boltzmann — eq 5.5 with the denominator corrected to ``Σ_b exp(Q(s, b)/T)`` (the print repeats
-  ``Q(s, a)``, which would make every probability ``1/|A|`` times a constant that does not sum to 1).
+  ``Q(s, a)``, so its denominator is ``|A| exp(Q(s, a)/T)`` and every action gets ``1/|A|`` whatever Q
+  and T are: no preference at all).
 * ε-greedy — a random action with probability ``ε``, otherwise the greedy one; this is
   pseudo-stochastic with ``P = 1 − ε``.
 """

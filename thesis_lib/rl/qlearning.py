@@ -11,6 +11,7 @@ terminal state).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import gymnasium as gym
@@ -245,12 +246,15 @@ def convergence_episode(returns: NDArray[np.float64], *, window: int = 20, tol: 
 
 def watkins_q_lambda(env: gym.Env, *, n_episodes: int, lam: float = 0.9, gamma: float = 0.9,
                      alpha: float = 0.5, epsilon: float = 0.1, max_steps: int = 1000, q_init: float = 0.0,
-                     seed: int | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.int64]]:
+                     seed: int | None = None, on_episode: Callable[[int, NDArray[np.float64]], None] | None = None,
+                     ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.int64]]:
     """Watkins's Q(λ) with accumulating traces, exactly as the box of Fig 3.5 (after Sutton & Barto 1998).
 
     Traces are reset to zero after an exploratory (non-greedy) action: if the next action ``A′`` ties the
     maximum, ``A* ← A′`` and traces decay by γλ, otherwise they are cut. Works with any gymnasium env with
     ``Discrete`` observation and action spaces. Returns ``(Q, episode_returns, episode_lengths)``.
+    ``on_episode(e, Q)`` is called after every episode (e.g. to record the greedy path). With ``lam = 0``
+    the algorithm is one-step Q-learning (eq 5.2 with β = α).
     """
     if not isinstance(env.observation_space, gym.spaces.Discrete) or not isinstance(env.action_space, gym.spaces.Discrete):
         raise TypeError("watkins_q_lambda needs Discrete observation and action spaces")
@@ -287,4 +291,6 @@ def watkins_q_lambda(env: gym.Env, *, n_episodes: int, lam: float = 0.9, gamma: 
             s, a = s2, a2
             if term or trunc:
                 break
+        if on_episode is not None:
+            on_episode(e, Q)
     return Q, rets, lens
