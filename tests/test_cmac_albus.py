@@ -171,3 +171,15 @@ def test_vectorised_fit_equals_reference_epoch_average():
         hit = cnt > 0
         w[hit] += 0.7 / 5 * acc[hit] / cnt[hit]
     np.testing.assert_allclose(m.memory.data[:, 0], w, atol=1e-12)
+
+
+def test_hashed_without_collisions_equals_dense():
+    rng = np.random.default_rng(13)
+    X = rng.uniform(0, 1, 80)
+    y = np.sin(4 * X)
+    d = AlbusCMAC(0.02, 4, 0, 1)
+    h = AlbusCMAC(0.02, 4, 0, 1, memory="hashed", table_size=2**40 // 2**20)  # 1M rows for ~60 cells
+    d.fit(X, y, epochs=4, lr=0.9, batch_size=1)
+    h.fit(X, y, epochs=4, lr=0.9, batch_size=1)
+    assert h.collisions == 0
+    np.testing.assert_allclose(h.predict(X), d.predict(X), atol=1e-12)

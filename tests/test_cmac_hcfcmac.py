@@ -211,3 +211,21 @@ def test_init_bins_groups_inputs():
     assert b[0] == 0.0 and b[-1] == 1.0 and np.all(np.diff(b) > 0)
     with pytest.raises(ValueError):
         cluster_1d(x, x, 5, init_bins=3)  # fewer initial clusters than M̂
+
+
+def test_fuzzy_online_step_equals_negative_gradient():
+    rng = np.random.default_rng(12)
+    f = FuzzyCMAC(5, -1, 1, dims=2, n_outputs=2, lr_rf=0.04)
+    f.consequents = rng.normal(size=f.consequents.shape)
+    x, t = np.array([[0.2, -0.4]]), np.array([[0.3, 0.1]])
+    g = f.gradients(x, t)
+    before = {k: getattr(f, k).copy() for k in ("consequents", "centres", "widths")}
+    f.partial_fit(x, t, lr=0.3)
+    np.testing.assert_allclose(f.consequents, before["consequents"] - 0.3 * g["consequents"], atol=1e-12)
+    np.testing.assert_allclose(f.centres, before["centres"] - 0.04 * g["centres"], atol=1e-12)
+    np.testing.assert_allclose(f.widths, before["widths"] - 0.04 * g["widths"], atol=1e-12)
+    # the vectorised batch path with one sample takes the same step
+    f2 = FuzzyCMAC(5, -1, 1, dims=2, n_outputs=2, lr_rf=0.04)
+    f2.consequents = before["consequents"].copy()
+    f2._step(np.repeat(x, 2, axis=0), np.repeat(t, 2, axis=0), 0.3)  # 2 identical rows: mean = one step
+    np.testing.assert_allclose(f2.consequents, f.consequents, atol=1e-12)

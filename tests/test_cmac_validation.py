@@ -93,3 +93,17 @@ def test_hcfcmac_bad():
         cluster_1d(x, x, 3, low=0.5, high=1.0)  # data outside the domain
     with pytest.raises(ValueError):
         h.set_centroids([np.array([0.5, 0.2])])
+
+
+def test_single_sample_multi_output_online():
+    x = np.array([0.2, 0.7])
+    t = np.array([1.0, -1.0, 0.5])
+    X0 = np.random.default_rng(0).uniform(0, 1, (30, 2))
+    for m in (AlbusCMAC(0.1, 3, 0, 1, dims=2, n_outputs=3), FuzzyCMAC(4, 0, 1, dims=2, n_outputs=3),
+              HCFCMAC(4, 0, 1, dims=2, n_outputs=3, memory="sparse").fit_quantisation(X0, np.zeros((30, 3)))):
+        e = m.partial_fit(x, t, lr=0.5)
+        assert np.shape(e) == (1, 3)
+        np.testing.assert_allclose(e[0], t)  # untrained model predicts 0
+        assert m.predict(x).shape == (1, 3)
+    with pytest.raises(ValueError):
+        AlbusCMAC(0.1, 3, 0, 1, dims=2, n_outputs=3).partial_fit(x, t[:2])

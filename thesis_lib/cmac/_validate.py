@@ -61,13 +61,18 @@ def as_inputs(X, dims: int) -> np.ndarray:
 
 
 def as_targets(y, n: int, n_outputs: int | None = None) -> tuple[np.ndarray, bool]:
-    """Return (Y of shape (n, k), was_1d)."""
+    """Return (Y of shape (n, k), was_1d). A 1-D y is n single-output targets, except that for one
+    sample (n == 1) of a k-output model (k > 1) a length-k vector is that sample's k targets."""
     y = np.asarray(y, dtype=float)
     was_1d = y.ndim <= 1
     if y.ndim == 0:
         y = y.reshape(1, 1)
     elif y.ndim == 1:
-        y = y.reshape(-1, 1)
+        if n == 1 and n_outputs is not None and n_outputs > 1 and y.size == n_outputs:
+            y = y.reshape(1, -1)  # one sample with k outputs
+            was_1d = False
+        else:
+            y = y.reshape(-1, 1)
     if y.ndim != 2 or y.shape[0] != n:
         raise ValueError(f"y must have shape ({n},) or ({n}, k), got {np.shape(y)}")
     if n_outputs is not None and y.shape[1] != n_outputs:

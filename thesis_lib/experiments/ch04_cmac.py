@@ -297,19 +297,19 @@ def cmac_for_budget(n_weights: int, prob: Problem, n_layers: int = CMAC_LAYERS) 
     return best
 
 
-def make_model(kind: str, size: int, prob: Problem):
+def make_model(kind: str, size: int, prob: Problem, lr_rf: float = LR_RF):
     """Model ``kind`` with size parameter ``size`` (CMAC: cells; FCMAC/HCFCMAC: cells per dimension)."""
     if kind == "CMAC":
         return cmac_for_budget(size, prob)
     if kind == "FCMAC":
-        return FuzzyCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF)
+        return FuzzyCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf)
     if kind == "HCFCMAC":
-        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, phi=0.5, neighbourhood=0.2)
+        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf, phi=0.5, neighbourhood=0.2)
     if kind == "HCFCMAC-binned":
-        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, phi=0.5, neighbourhood=0.2,
+        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf, phi=0.5, neighbourhood=0.2,
                        init_bins=2 * size)
     if kind == "HC-uniform":
-        return HCFCMAC.uniform(size, prob.low, prob.high, dims=prob.dims, lr_rf=LR_RF, neighbourhood=0.2)
+        return HCFCMAC.uniform(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf, neighbourhood=0.2)
     raise ValueError(f"unknown model kind {kind!r}")
 
 
@@ -334,10 +334,11 @@ def data_for(prob: Problem, seed: int):
     return X, prob.f(X), Xt, prob.f(Xt)
 
 
-def train_curve(kind: str, size: int, prob: Problem, seed: int, iterations: int = 20, lr: float | None = None):
+def train_curve(kind: str, size: int, prob: Problem, seed: int, iterations: int = 20, lr: float | None = None,
+                lr_rf: float = LR_RF):
     """Online training for ``iterations`` passes; returns (model, DataFrame of errors per iteration)."""
     X, y, Xt, yt = data_for(prob, seed)
-    m = make_model(kind, size, prob)
+    m = make_model(kind, size, prob, lr_rf)
     lr = LR.get(kind, LR["HCFCMAC"]) if lr is None else lr
     recs = []
 
@@ -513,6 +514,25 @@ def lr_sweep(key: str, seeds: Sequence[int], lrs: Sequence[float], iterations: i
         _, df = train_curve(k, BUDGETS[key][k], prob, s, iterations, lr=lr)
         fin = float(df.RMSE.iloc[-1])
         recs.append(dict(model=k, lr=lr, seed=s, RMSE=fin, diverged=bool(not np.isfinite(fin) or fin > 10 * y0)))
+    return pd.DataFrame(recs)
+
+
+def lr_rf_sweep(key: str, seeds: Sequence[int], rates: Sequence[float], iterations: int = 20,
+                models=("FCMAC", "HCFCMAC"), progress: bool = False) -> pd.DataFrame:
+    """Final training RMSE against the receptive-field learning rate (consequent rate fixed at ``LR``)."""
+    prob = PROBLEMS[key]
+    jobs = [(k, r, s) for k in models for r in rates for s in seeds]
+    if progress:
+        from tqdm.auto import tqdm
+        jobs = tqdm(jobs, desc="receptive-field rate sweep")
+    recs = []
+    for k, r, s in jobs:
+        X, y, _, _ = data_for(prob, s)
+        y0 = rmse(y, np.zeros_like(y))
+        _, df = train_curve(k, BUDGETS[key][k], prob, s, iterations, lr_rf=r)
+        fin = float(df.RMSE.iloc[-1])
+        recs.append(dict(model=k, lr_rf=r, seed=s, RMSE=fin, RMSE_test=float(df.RMSE_test.iloc[-1]),
+                         diverged=bool(not np.isfinite(fin) or fin > 10 * y0)))
     return pd.DataFrame(recs)
 
 
