@@ -342,7 +342,7 @@ def random_runs(seeds: Sequence[int] | None = None) -> list[dict[str, Any]]:
 
 def draw_footsteps(ax, steps: list[dict[str, Any]], cfg: StepOverConfig, title: str = "") -> None:
     """Foot positions (alternating colours) and the obstacle at each double-support instant, time upward."""
-    t_prev, x_obs0 = 0.0, cfg.d0
+    x_obs0 = cfg.d0
     ax.add_patch(Rectangle((x_obs0, -0.03), cfg.obstacle_length, 0.06, color="k"))
     ax.plot([0.0], [0.0], "o", color="tab:blue", ms=6)
     ax.plot([0.0], [0.0], "o", color="tab:red", ms=3)
@@ -352,9 +352,14 @@ def draw_footsteps(ax, steps: list[dict[str, Any]], cfg: StepOverConfig, title: 
         ax.plot([st["x_front"]], [t], "o", color="tab:red" if k % 2 == 0 else "tab:blue", ms=6)
         ax.plot([st["x_rear"]], [t], "o", color="tab:blue" if k % 2 == 0 else "tab:red", ms=3)
         ax.annotate(f"L={st['L']:.2f}", (st["x_front"], t), textcoords="offset points", xytext=(4, 4), fontsize=7)
-        t_prev = t
-    del t_prev
     last = steps[-1]
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], marker="o", ls="", color="tab:red", ms=6, label="right foot"),
+               Line2D([], [], marker="o", ls="", color="tab:blue", ms=6, label="left foot"),
+               Line2D([], [], marker="o", ls="", color="0.5", ms=3, label="small dot: rear foot"),
+               Rectangle((0, 0), 1, 1, color="k", label="obstacle")]
+    ax.legend(handles=handles, loc="center right", fontsize=7)
     ax.set_xlabel("position along the walk x (m)")
     ax.set_ylabel("time of double support (s)")
     ax.set_title(title or f"{len(steps)} steps, outcome: {last['outcome']}", fontsize=9)

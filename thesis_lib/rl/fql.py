@@ -132,9 +132,14 @@ class FuzzyQLearner:
         return alpha @ self.q.max(axis=1)
 
     # ------------------------------------------------------------------ learning
-    def td_error(self, choice: FQLChoice, r: float, s2: ArrayLike, done: bool) -> float:
-        """``ΔQ`` of eq 5.9 (β included) with the current q table."""
-        v = 0.0 if done else float(self.values(np.asarray(s2, dtype=float)[None])[0])
+    def td_error(self, choice: FQLChoice, r: float, s2: ArrayLike, done: bool,
+                 alpha2: NDArray[np.float64] | None = None) -> float:
+        """``ΔQ`` of eq 5.9 (β included) with the current q table (``alpha2`` = α(s′) if already known)."""
+        if done:
+            v = 0.0
+        else:
+            a2 = self.strengths(np.asarray(s2, dtype=float)) if alpha2 is None else alpha2
+            v = float(a2 @ self.q.max(axis=1))
         qsa = float(choice.alpha @ self.q[np.arange(self.n_rules), choice.local])
         return self.beta * (float(r) + self.gamma * v - qsa)
 

@@ -73,16 +73,15 @@ class TriangularPartition:
         if not np.all(np.isfinite(xa)):
             raise ValueError(f"membership input{' ' + self.name if self.name else ''} must be finite")
         c = self.centres
-        xc = np.clip(xa, c[0], c[-1])
+        flat = np.minimum(np.maximum(xa.ravel(), c[0]), c[-1])
         # index k of the interval [c_k, c_{k+1}] containing x (the last interval includes its right end)
-        k = np.clip(np.searchsorted(c, xc, side="right") - 1, 0, c.size - 2)
-        t = (xc - c[k]) / (c[k + 1] - c[k])
-        out = np.zeros(xa.shape + (c.size,))
-        np.put_along_axis(out, k[..., None], (1.0 - t)[..., None], axis=-1)
-        # add (not put) so that t = 0 at a centre keeps the left MF at 1
-        idx = np.indices(k.shape)
-        out[(*idx, k + 1)] += t
-        return out
+        k = np.minimum(np.maximum(np.searchsorted(c, flat, side="right") - 1, 0), c.size - 2)
+        t = (flat - c[k]) / (c[k + 1] - c[k])
+        out = np.zeros((flat.size, c.size))
+        rows = np.arange(flat.size)
+        out[rows, k] = 1.0 - t
+        out[rows, k + 1] += t  # add, so that t = 0 at a centre keeps the left MF at 1
+        return out.reshape(xa.shape + (c.size,))
 
     def __repr__(self) -> str:
         return f"TriangularPartition(n={self.n}, range=[{self.low:g}, {self.high:g}]{', ' + self.name if self.name else ''})"

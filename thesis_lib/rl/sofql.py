@@ -47,16 +47,33 @@ class SampleDatabase:
         if self.scales is not None and np.any(self.scales <= 0):
             raise ValueError("scales must be > 0")
         self.max_size = max_size
-        self.keys: NDArray[np.float64] | None = None
-        self.data: dict[str, NDArray[Any]] = {}
+        self._keys: NDArray[np.float64] | None = None
+        self._data: dict[str, NDArray[Any]] = {}
+        self._n = 0
         self.n_added = 0
         self.n_evicted = 0
 
     def __len__(self) -> int:
-        return 0 if self.keys is None else int(self.keys.shape[0])
+        return self._n
+
+    @property
+    def keys(self) -> NDArray[np.float64] | None:
+        """Stored keys, shape ``(len, k)`` (a view; ``None`` while empty)."""
+        return None if self._keys is None else self._keys[: self._n]
+
+    @property
+    def data(self) -> dict[str, NDArray[Any]]:
+        """Stored payload fields, each of length ``len`` (views)."""
+        return {name: v[: self._n] for name, v in self._data.items()}
 
     def _scaled(self, k: NDArray[np.float64]) -> NDArray[np.float64]:
         return k if self.scales is None else k / self.scales
+
+    def _grow(self) -> None:
+        cap = max(16, 2 * self._keys.shape[0])
+        self._keys = np.concatenate([self._keys, np.empty((cap - self._keys.shape[0],) + self._keys.shape[1:])])
+        for name, v in self._data.items():
+            self._data[name] = np.concatenate([v, np.empty((cap - v.shape[0],) + v.shape[1:], dtype=v.dtype)])
 
     def add(self, key: ArrayLike, **payload: Any) -> int:
         """Insert a sample; returns how many stored samples it evicted."""
@@ -65,24 +82,37 @@ class SampleDatabase:
             raise ValueError("sample key must be finite")
         if self.scales is not None and self.scales.shape != k.shape:
             raise ValueError(f"key has {k.size} components but scales has {self.scales.size}")
-        if self.keys is None:
-            self.keys = k[None].copy()
-            self.data = {name: np.asarray(v)[None].copy() for name, v in payload.items()}
-            self.n_added += 1
-            return 0
-        if k.shape[0] != self.keys.shape[1]:
-            raise ValueError(f"key must have {self.keys.shape[1]} components, got {k.shape[0]}")
-        if set(payload) != set(self.data):
-            raise ValueError(f"payload fields must be {sorted(self.data)}, got {sorted(payload)}")
-        dist = np.linalg.norm(self._scaled(self.keys) - self._scaled(k), axis=1)
-        keep = dist >= self.density
-        if self.max_size is not None and keep.sum() >= self.max_size:
-            oldest = np.flatnonzero(keep)[: keep.sum() - self.max_size + 1]
-            keep[oldest] = False
-        evicted = int((~keep).sum())
-        self.keys = np.concatenate([self.keys[keep], k[None]])
+        if self._keys is None:
+            self._keys = np.empty((16, k.size))
+            self._data = {}
+            for name, v in payload.items():
+                v = np.asarray(v)
+                self._data[name] = np.empty((16,) + v.shape, dtype=v.dtype)
+        if k.shape[0] != self._keys.shape[1]:
+            raise ValueError(f"key must have {self._keys.shape[1]} components, got {k.shape[0]}")
+        if set(payload) != set(self._data):
+            raise ValueError(f"payload fields must be {sorted(self._data)}, got {sorted(payload)}")
+        n = self._n
+        evicted = 0
+        if n:
+            dist = np.linalg.norm(self._scaled(self._keys[:n]) - self._scaled(k), axis=1)
+            keep = dist >= self.density
+            if self.max_size is not None and keep.sum() >= self.max_size:
+                oldest = np.flatnonzero(keep)[: keep.sum() - self.max_size + 1]
+                keep[oldest] = False
+            evicted = int(n - keep.sum())
+            if evicted:
+                m = n - evicted
+                self._keys[:m] = self._keys[:n][keep]
+                for v in self._data.values():
+                    v[:m] = v[:n][keep]
+                n = m
+        if n == self._keys.shape[0]:
+            self._grow()
+        self._keys[n] = k
         for name, v in payload.items():
-            self.data[name] = np.concatenate([self.data[name][keep], np.asarray(v)[None]])
+            self._data[name][n] = v
+        self._n = n + 1
         self.n_added += 1
         self.n_evicted += evicted
         return evicted
@@ -127,10 +157,11 @@ class SemiOnlineFQL(FuzzyQLearner):
         if not np.isfinite(r):
             raise ValueError(f"reward must be finite, got {r}")
         s2 = np.asarray(s2, dtype=float)
-        dq_new = self.td_error(choice, r, s2, done)
+        alpha2 = self.strengths(s2)
+        dq_new = self.td_error(choice, r, s2, done, alpha2=alpha2)
         key = np.concatenate([choice.state, choice.action, [float(r)]])
         idx, w = self._sparse(choice.alpha)
-        idx2, w2 = self._sparse(self.strengths(s2))
+        idx2, w2 = self._sparse(alpha2)
         self.db.add(key, idx=idx, w=w, local=choice.local[idx], r=float(r), idx2=idx2, w2=w2, done=bool(done))
         self.sweep()
         self.n_updates += 1

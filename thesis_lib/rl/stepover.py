@@ -38,6 +38,7 @@ obstacle and clears it, −1 if it overlaps and hits it, 0 without overlap.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import Any
 
 import gymnasium as gym
@@ -219,6 +220,13 @@ class StepOverConfig:
 
 # ---------------------------------------------------------------------------- dynamics
 
+@lru_cache(maxsize=8)
+def _tau(n: int) -> NDArray[np.float64]:
+    t = np.linspace(0.0, 1.0, n)
+    t.flags.writeable = False
+    return t
+
+
 def transition(cfg: StepOverConfig, x_rear: ArrayLike, x_front: ArrayLike, x_obs: ArrayLike, v: ArrayLike,
                L: ArrayLike, T: ArrayLike, h: ArrayLike) -> dict[str, NDArray[Any]]:
     """Vectorised step of N independent episodes (all inputs shape ``(N,)``). See the module docstring.
@@ -233,7 +241,7 @@ def transition(cfg: StepOverConfig, x_rear: ArrayLike, x_front: ArrayLike, x_obs
     xo2 = xo - v * T
     stance_hit = xo2 <= xf
     landed_on = (x_new >= xo2) & (x_new <= xo2 + Lo)
-    tau = np.linspace(0.0, 1.0, cfg.arc_samples)
+    tau = _tau(cfg.arc_samples)
     px = xr[:, None] + (x_new - xr)[:, None] * tau
     py = h[:, None] * np.sin(np.pi * tau)
     lo = xo[:, None] - (v * T)[:, None] * tau
