@@ -470,11 +470,21 @@ SIZES_1D = {"CMAC": [12, 20, 30, 45, 70, 100, 150], "FCMAC": [4, 6, 8, 11, 15, 2
             "HCFCMAC": [4, 6, 8, 11, 15, 20, 28], "HC-uniform": [4, 6, 8, 11, 15, 20, 28]}
 
 
+def default_sizes() -> dict[str, list[int]]:
+    """Sizes of the memory sweep: all of ``SIZES_1D`` in full mode, every other one in quick mode."""
+    return SIZES_1D if not config.QUICK else {k: v[1::2] for k, v in SIZES_1D.items()}
+
+
+def lr_grid() -> list[float]:
+    """Learning rates of the sweep (a subset in quick mode)."""
+    return LR_GRID if not config.QUICK else [0.2, 1.0, 1.9, 2.5, 4.0]
+
+
 def memory_sweep(key: str, seeds: Sequence[int], sizes: dict[str, list[int]] | None = None,
                  iterations: int = 20, progress: bool = False) -> pd.DataFrame:
     """Final test RMSE against memory for every model and size."""
     prob = PROBLEMS[key]
-    sizes = SIZES_1D if sizes is None else sizes
+    sizes = default_sizes() if sizes is None else sizes
     jobs = [(k, sz, s) for k, lst in sizes.items() for sz in lst for s in seeds]
     if progress:
         from tqdm.auto import tqdm
@@ -539,7 +549,7 @@ def lr_rf_sweep(key: str, seeds: Sequence[int], rates: Sequence[float], iteratio
 @register("fig4.x_memory", kind="figure", chapter=4, title="Test RMSE against memory for CMAC, FCMAC, HCFCMAC")
 def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float = 0.05,
                   measure: str = "adjustable") -> Figure:
-    seeds = config.seeds(quick=2, full=5) if seeds is None else list(seeds)
+    seeds = config.seeds(quick=2, full=10) if seeds is None else list(seeds)
     sweep = memory_sweep("1d", seeds) if sweep is None else sweep
     fig, ax = plotting.subplots(figsize=(6.4, 3.8))
     for k, sub in sweep.groupby("model", sort=False):
@@ -559,7 +569,7 @@ def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float =
 @register("fig4.x_lr", kind="figure", chapter=4, title="Learning-rate range: convergence and divergence")
 def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None, cap: float = 10.0) -> Figure:
     seeds = config.seeds(quick=2, full=5) if seeds is None else list(seeds)
-    sweep = lr_sweep("1d", seeds, LR_GRID) if sweep is None else sweep
+    sweep = lr_sweep("1d", seeds, lr_grid()) if sweep is None else sweep
     fig, ax = plotting.subplots(figsize=(6.4, 3.8))
     for k, sub in sweep.groupby("model", sort=False):
         g = sub.groupby("lr")
