@@ -311,7 +311,8 @@
   source: Table 5.2
   kind: stochastic
   tolerance: 1
-  note: The constant speed is not given; ours uses 0.15 m/s (mean of successful greedy episodes over seeds).
+  note: The constant speed is not given; ours is the mean over successful greedy episodes of all seeds at constant
+    speeds from the (0, 0.3) m/s test set (the example table uses 0.15 m/s).
 - id: tab5.2.fewer_steps
   value: "with the smaller initial distance (1.0 m instead of 2.0 m) fewer corrected steps suffice"
   unit: ""

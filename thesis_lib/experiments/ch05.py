@@ -396,15 +396,20 @@ def step_table(steps: list[dict[str, Any]]) -> pd.DataFrame:
     return df
 
 
-def table_statistics(runs: list[dict[str, Any]], cfg: StepOverConfig, velocity: float | None,
+def table_statistics(runs: list[dict[str, Any]], cfg: StepOverConfig, velocity: float | Sequence[float] | None,
                      n_episodes: int = 200) -> pd.DataFrame:
     """Over seeds and test episodes: number of steps of successful episodes, and whether only the last
-    step raises the height above the initial 0.06 m."""
+    step raises the height above the initial 0.06 m. ``velocity``: None (the config's law), one constant
+    speed, or one constant speed per episode."""
+    if velocity is None or np.ndim(velocity) == 0:
+        speeds = [velocity] * n_episodes
+    else:
+        speeds = [float(v) for v in velocity]
     rows: list[dict[str, Any]] = []
     for r in runs:
         planner = r["planner"]
-        for e in range(n_episodes):
-            steps = rollout(planner, velocity=velocity, seed=TEST_SEED + e)
+        for e, v in enumerate(speeds):
+            steps = rollout(planner, velocity=v, seed=TEST_SEED + e)
             if not steps[-1]["success"]:
                 rows.append({"seed": r["curve"]["seed"].iloc[0], "success": False})
                 continue
