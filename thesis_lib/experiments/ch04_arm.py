@@ -1,0 +1,437 @@
+"""Chapter 4, §4.6: the 5-link planar arm under learned inverse kinematics (Figs 4.11–4.18, Tables 4.2–4.3).
+
+All runs share one protocol (see :mod:`thesis_lib.robots.arm_control` for the controller):
+
+* arm of §4.6.4, circle of eq 4.53 (centre (0.47, 0.23), r = 0.25 m, ω = 0.478π rad/s, Δt = T/400);
+* seed ``s`` → initial posture = the IK solution of the circle's start point closest to the uniformly bent
+  posture 0.5 rad + N(0, 0.15²) per joint (the thesis gives no initial angles);
+* training path = one period driven by the corrected solution (refinement 4.46–4.47 + null space of
+  4.44); one *cycle* = one vectorised pass over its 400 samples; learning constant 0.1;
+* test = one closed-loop period with the network alone, from the same initial posture.
+
+Runs are cached per (model, size, layers, seed, checkpoints) so the figures and tables of one notebook
+share them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import pandas as pd
+
+from thesis_lib import config, diagrams, plotting
+from thesis_lib.experiments import register
+from thesis_lib.robots.arm import CircleTrajectory, PlanarArm
+from thesis_lib.robots.arm_control import (
+    LearnedIKController,
+    Rollout,
+    TrainingLog,
+    average_error,
+    build_network,
+    initial_posture,
+    joint_domain,
+    teacher_path,
+    total_cells,
+)
+
+LEARNING_CONSTANT = 0.1  # §4.6.5b-c
+NEIGHBOURHOOD = 0.2  # §4.6.5c
+HOME_ANGLE = 0.5  # rad, uniform bend the initial posture is closest to (our choice)
+JITTER = 0.15  # rad, per-seed perturbation of that posture
+CMAC_LAYERS = 4  # N_l of the generalising Albus CMAC (our choice; the thesis gives none)
+TABLE_CYCLES = config.pick(quick=50, full=500)
+FIG_CYCLES = config.pick(quick=(10, 100, 300), full=(100, 1000, 3000))
+CMAC_FIG_CYCLES = config.pick(quick=10, full=100)
+LOG_EVERY = config.pick(quick=5, full=10)
+HCF_FIG_SIZE = 5  # HCFCMAC 5^5 for Figs 4.15–4.18 (the thesis's best size)
+CMAC_FIG_SIZE = 7  # CMAC 7^5 for Fig 4.14 (closest Table 4.3 row to the prose's 10^4, C3)
+
+#: Table 4.3 networks: (label, kind, cells per joint, layers)
+TABLE_NETWORKS: tuple[tuple[str, str, int, int], ...] = (
+    ("CMAC_7^5", "cmac", 7, 1),
+    ("CMAC_8^5", "cmac", 8, 1),
+    ("CMAC_10^5", "cmac", 10, 1),
+    ("HCFCMAC_5^5", "hcfcmac", 5, 1),
+    ("HCFCMAC_6^5", "hcfcmac", 6, 1),
+    ("HCFCMAC_10^5", "hcfcmac", 10, 1),
+    ("CMAC(N_l=4)_7^5", "cmac", 7, CMAC_LAYERS),
+    ("CMAC(N_l=4)_8^5", "cmac", 8, CMAC_LAYERS),
+    ("CMAC(N_l=4)_10^5", "cmac", 10, CMAC_LAYERS),
+)
+
+
+def default_seeds() -> list[int]:
+    return config.seeds(quick=2, full=4)
+
+
+# ---------------------------------------------------------------------------------------------
+# set-up and runs
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ArmSetup:
+    arm: PlanarArm
+    traj: CircleTrajectory
+    q0: np.ndarray
+    path: Rollout
+    low: np.ndarray
+    high: np.ndarray
+    seed: int
+
+
+@lru_cache(maxsize=32)
+def setup(seed: int = 0, center: tuple[float, float] = (0.47, 0.23), radius: float = 0.25) -> ArmSetup:
+    """Arm, trajectory, initial posture of ``seed`` and the training (teacher) path."""
+    arm = PlanarArm()
+    traj = CircleTrajectory(center=center, radius=radius)
+    traj.check_reachable(arm)
+    q0 = initial_posture(arm, traj.position(0.0), home_angle=HOME_ANGLE, jitter=JITTER, seed=seed)
+    path = teacher_path(arm, traj, q0)
+    lo, hi = joint_domain(path.q)
+    return ArmSetup(arm, traj, q0, path, lo, hi, seed)
+
+
+@dataclass
+class RunResult:
+    """One trained network: closed-loop test rollouts at each checkpoint (cycles) and the training log."""
+
+    label: str
+    kind: str
+    cells_per_dim: int
+    n_layers: int
+    seed: int
+    rollouts: dict[int, Rollout]
+    log: TrainingLog
+    train_ms: dict[int, float]
+    trained_cells: int
+    total_cells: int
+    controller: LearnedIKController
+
+    def metrics(self, cycles: int) -> dict[str, float]:
+        r = self.rollouts[cycles]
+        n = r.t.size - 1
+        return {
+            "e_max_mm": 1e3 * float(r.norm_error.max()),
+            "e_av_mm": 1e3 * average_error(r.norm_error, n),
+            "AJA_rad": r.aja,
+            "AJV_rad_s": r.ajv,
+        }
+
+
+@lru_cache(maxsize=64)
+def run(kind: str, cells_per_dim: int, seed: int, checkpoints: tuple[int, ...], n_layers: int = 1,
+        log_every: int = 10) -> RunResult:
+    """Train one network on the arm of ``setup(seed)`` and test it after each checkpoint (cycles)."""
+    s = setup(seed)
+    if kind == "cmac":
+        net = build_network("cmac", cells_per_dim, s.low, s.high, 3 * s.arm.n_joints, n_layers=n_layers)
+    else:
+        net = build_network("hcfcmac", cells_per_dim, s.low, s.high, 3 * s.arm.n_joints, neighbourhood=NEIGHBOURHOOD)
+    ctrl = LearnedIKController(s.arm, net, s.q0)
+    log = TrainingLog()
+    rollouts, times = {}, {}
+    done = 0
+    for c in sorted(checkpoints):
+        part = ctrl.train(s.path, c - done, lr=LEARNING_CONSTANT, log_every=log_every)
+        offset = done
+        log.cycle += [offset + k for k in part.cycle]
+        log.e_av += part.e_av
+        log.e_max += part.e_max
+        log.seconds += part.seconds
+        done = c
+        times[c] = 1e3 * ctrl.train_seconds
+        rollouts[c] = ctrl.rollout(s.traj, s.q0, n_periods=1.0)
+    label = ("HCFCMAC" if kind == "hcfcmac" else "CMAC") + f" {cells_per_dim}^5"
+    return RunResult(label, kind, cells_per_dim, n_layers, seed, rollouts, log, times, net.n_touched,
+                     total_cells(net), ctrl)
+
+
+# ---------------------------------------------------------------------------------------------
+# tables
+# ---------------------------------------------------------------------------------------------
+@register("tab4.2", kind="table", chapter=4, title="Denavit–Hartenberg parameters of the 5-link arm")
+def tab4_2(seeds=None) -> pd.DataFrame:
+    """Table 4.2 as implemented (standard DH), with the link lengths of §4.6.4 (m, rad)."""
+    arm = PlanarArm()
+    rows = []
+    for r in arm.dh_table():
+        theta = "0" if r.joint is None else (f"q{r.joint + 1} − π/2" if r.theta_offset else f"q{r.joint + 1}")
+        rows.append({"link": r.link, "a_i (m)": r.a, "α_i (rad)": r.alpha, "d_i (m)": r.d, "θ_i": theta})
+    return pd.DataFrame(rows).set_index("link")
+
+
+def table4_3_runs(seeds=None, n_cycles: int | None = None, networks=TABLE_NETWORKS) -> pd.DataFrame:
+    """One row per (network, seed): the Table 4.3 columns plus accuracy (closed-loop norm error)."""
+    seeds = default_seeds() if seeds is None else list(seeds)
+    n_cycles = TABLE_CYCLES if n_cycles is None else n_cycles
+    rows = []
+    for label, kind, m, nl in networks:
+        for sd in seeds:
+            res = run(kind, m, sd, (n_cycles,), nl, log_every=n_cycles)
+            met = res.metrics(n_cycles)
+            rows.append({
+                "network": label, "seed": sd, "memory": f"{m}^5", "total_cells": res.total_cells,
+                "train_time_ms": res.train_ms[n_cycles], "trained_cells": res.trained_cells,
+                "AJA_rad": met["AJA_rad"], "AJV_rad_s": met["AJV_rad_s"],
+                "COR_%": 100 * res.trained_cells / res.total_cells,
+                "e_mean_mm": met["e_av_mm"], "e_max_mm": met["e_max_mm"],
+            })
+    return pd.DataFrame(rows)
+
+
+def summarise(runs: pd.DataFrame) -> pd.DataFrame:
+    """Mean ± std over seeds of every numeric column of :func:`table4_3_runs`."""
+    num = [c for c in runs.columns if c not in ("network", "seed", "memory")]
+    g = runs.groupby("network", sort=False)
+    mean = g[num].mean()
+    std = g[num].std(ddof=1).fillna(0.0)
+    out = pd.DataFrame(index=mean.index)
+    out["memory"] = g["memory"].first()
+    for c in num:
+        out[c] = mean[c]
+        if c not in ("total_cells",):
+            out[c + " ±"] = std[c]
+    out["time ratio to CMAC_7^5"] = mean["train_time_ms"] / mean.loc["CMAC_7^5", "train_time_ms"] \
+        if "CMAC_7^5" in mean.index else np.nan
+    return out
+
+
+@register("tab4.3", kind="table", chapter=4, title="CMAC vs HCFCMAC arm controllers by memory size")
+def tab4_3(seeds=None) -> pd.DataFrame:
+    """Table 4.3 (mean ± std over seeds) with accuracy columns added."""
+    return summarise(table4_3_runs(seeds))
+
+
+# ---------------------------------------------------------------------------------------------
+# drawing helpers
+# ---------------------------------------------------------------------------------------------
+def draw_arm(ax, arm: PlanarArm, q, color="k", alpha=1.0, label=None, joints=True, lw=2.5):
+    """Draw the links and joints of configuration ``q`` on ``ax`` (X horizontal, Z vertical, m)."""
+    P = arm.joint_positions(q)
+    ax.plot(P[:, 0], P[:, 1], "-", color=color, lw=lw, alpha=alpha, label=label, solid_capstyle="round")
+    if joints:
+        ax.plot(P[:-1, 0], P[:-1, 1], "o", color="white", mec=color, ms=6, alpha=alpha)
+        ax.plot(P[-1, 0], P[-1, 1], "s", color=color, ms=5, alpha=alpha)
+    return P
+
+
+def _axes_arm(ax):
+    ax.set_aspect("equal")
+    ax.set_xlabel("X (m)")
+    ax.set_ylabel("Z (m)")
+
+
+# ---------------------------------------------------------------------------------------------
+# figures
+# ---------------------------------------------------------------------------------------------
+@register("fig4.11", kind="figure", chapter=4, title="Block diagram of the learned IK controller")
+def fig4_11(seeds=None):
+    """Fig 4.11 redrawn from §4.6.3 (as implemented: affine cell model, refinement teacher)."""
+    fig, ax = plotting.subplots(figsize=(9, 4.2))
+    diagrams.blank(ax)
+    B = diagrams.Box
+    inp = B(0.09, 0.62, "inputs\n$\\theta^t$ (5 joint angles)\n$\\Delta X_d^{t+1}$ (2 values)", w=0.17, h=0.2, color="#f3f3f3")
+    fb = B(0.09, 0.25, "feedback (4.45)\n$\\Delta X_{cmd}=\\Delta X_d+Ke$", w=0.17, h=0.16, color="#f3f3f3")
+    net = B(0.34, 0.62, "CMAC / HCFCMAC\n($\\theta^t$ quantised, 5-D)\ncell: $[G \\mid b]$", w=0.2, h=0.2, color="#d9f0d3")
+    init = B(0.58, 0.62, "initial solution\n$\\Delta\\theta_0 = G\\,\\Delta X_{cmd} + b$", w=0.18, h=0.16)
+    opt = B(0.58, 0.25, "correction (4.46–4.47)\nmin $\\frac{\\alpha}{2}\\|e\\|^2 + \\frac{\\beta}{2}\\|\\Delta\\theta\\|^2$\n+ null space (4.44)", w=0.2, h=0.2,
+            color="#fde0c5")
+    arm = B(0.85, 0.62, "arm\n$\\theta^{t+1} = \\theta^t + \\Delta\\theta$\n$X = f(\\theta)$ (4.48)", w=0.18, h=0.18, color="#e5e0f5")
+    for b in (inp, fb, net, init, opt, arm):
+        diagrams.draw_box(ax, b, fontsize=8)
+    diagrams.arrow(ax, inp.anchor("right"), net.anchor("left"))
+    diagrams.arrow(ax, fb.anchor("top"), inp.anchor("bottom"))
+    diagrams.arrow(ax, net.anchor("right"), init.anchor("left"))
+    diagrams.arrow(ax, init.anchor("right"), arm.anchor("left"), label="test: apply $\\Delta\\theta_0$", label_offset=(0, 0.05))
+    diagrams.arrow(ax, init.anchor("bottom"), opt.anchor("top"), label="start", label_offset=(0.04, 0))
+    diagrams.arrow(ax, opt.anchor("right"), (arm.x, arm.y - arm.h / 2), label="training: apply $\\Delta\\theta^*$", rad=0.25,
+                   label_offset=(0.02, -0.07))
+    diagrams.arrow(ax, opt.anchor("left"), (net.x, net.y - net.h / 2), label="target $[G^* \\mid b^*]$\n(learning)",
+                   rad=-0.2, color="#b35806", label_offset=(-0.03, -0.1))
+    diagrams.arrow(ax, (arm.x, arm.y + arm.h / 2), (inp.x, inp.y + inp.h / 2), label="$X^{t+1}$, $\\theta^{t+1}$",
+                   rad=0.25, label_offset=(0, 0.12))
+    ax.set_title("Fig 4.11 (redrawn): learned inverse kinematics")
+    return plotting.stamp(fig)
+
+
+@register("fig4.12", kind="figure", chapter=4, title="Initial configuration of the robot arm")
+def fig4_12(seeds=None):
+    """The arm at its initial posture (seed 0 and the other seeds' postures) with the target circle."""
+    seeds = default_seeds() if seeds is None else list(seeds)
+    fig, ax = plotting.subplots(figsize=(5.5, 5))
+    s0 = setup(seeds[0])
+    circ = s0.traj.position(s0.traj.times(1.0))
+    ax.plot(circ[:, 0], circ[:, 1], "--", color="tab:red", lw=1, label="desired circle (eq 4.53)")
+    for sd in seeds[1:]:
+        draw_arm(ax, s0.arm, setup(sd).q0, color="0.6", alpha=0.7, lw=1.5)
+    draw_arm(ax, s0.arm, s0.q0, color="k", label=f"initial posture, seed {seeds[0]}")
+    ax.plot(*s0.traj.position(0.0), "*", color="tab:red", ms=12, label="start point X_d(0)")
+    ax.plot(*s0.traj.center, "+", color="tab:red", ms=10)
+    _axes_arm(ax)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title("Fig 4.12: initial configuration")
+    return plotting.stamp(fig, seeds=seeds)
+
+
+@register("fig4.13", kind="figure", chapter=4, title="Planar manipulator diagram")
+def fig4_13(seeds=None):
+    """Links, joints and the angle convention of eq 4.48 (cumulative angles from the vertical)."""
+    arm = PlanarArm()
+    q = np.array([0.35, 0.45, 0.4, 0.5, 0.45])
+    fig, ax = plotting.subplots(figsize=(5.5, 5.5))
+    P = draw_arm(ax, arm, q)
+    phi = np.cumsum(q)
+    for i in range(arm.n_joints):
+        mid = 0.5 * (P[i] + P[i + 1])
+        nrm = np.array([np.cos(phi[i]), -np.sin(phi[i])])
+        ax.text(*(mid + 0.05 * nrm), f"$l_{i + 1}$", ha="center", va="center")
+        prev = 0.0 if i == 0 else phi[i - 1]
+        # dotted continuation of the previous link (vertical for the first joint) and the joint angle arc
+        d = np.array([np.sin(prev), np.cos(prev)])
+        ax.plot(*np.stack([P[i], P[i] + 0.16 * d]).T, ":", color="0.5", lw=1)
+        ang = np.linspace(prev, phi[i], 20)
+        arc = P[i] + 0.1 * np.stack([np.sin(ang), np.cos(ang)], -1)
+        ax.plot(arc[:, 0], arc[:, 1], color="tab:blue", lw=1)
+        ax.text(*(P[i] + 0.14 * np.array([np.sin(ang[10]), np.cos(ang[10])])), f"$q_{i + 1}$", color="tab:blue",
+                fontsize=9, ha="center", va="center")
+    ax.annotate("", xy=(0.3, 0), xytext=(0, 0), arrowprops={"arrowstyle": "->"})
+    ax.annotate("", xy=(0, 0.3), xytext=(0, 0), arrowprops={"arrowstyle": "->"})
+    ax.text(0.31, -0.03, "X")
+    ax.text(-0.05, 0.3, "Z")
+    ax.text(P[-1, 0] + 0.03, P[-1, 1], "end effector\n(X, Z) of eq 4.48", fontsize=8, va="center")
+    _axes_arm(ax)
+    ax.set_title("Fig 4.13: planar 5-link manipulator (angles from the vertical)")
+    return plotting.stamp(fig)
+
+
+def _time_panels(axs, r: Rollout, color=None, label=None, alpha=1.0):
+    axs[0].plot(r.t, 1e3 * r.norm_error, color=color, label=label, alpha=alpha, lw=1)
+    for j in range(r.q.shape[1]):
+        axs[1].plot(r.t, r.q[:, j], lw=1, label=f"θ{j + 1}")
+        axs[2].plot(r.t[1:], r.qdot[:, j], lw=1, label=f"θ̇{j + 1}")
+
+
+@register("fig4.14", kind="figure", chapter=4, title="CMAC after 100 iterations: norm error, joint angles, velocities")
+def fig4_14(seeds=None):
+    """Fig 4.14: generalising Albus CMAC (7^5 first layer, N_l = 4) after ``CMAC_FIG_CYCLES`` cycles."""
+    seeds = default_seeds() if seeds is None else list(seeds)
+    fig, axs = plotting.subplots(1, 3, figsize=(12, 3.4))
+    for k, sd in enumerate(seeds):
+        res = run("cmac", CMAC_FIG_SIZE, sd, (CMAC_FIG_CYCLES,), CMAC_LAYERS, LOG_EVERY)
+        r = res.rollouts[CMAC_FIG_CYCLES]
+        if k == 0:
+            _time_panels(axs, r, color="tab:blue", label=f"seed {sd}")
+        else:
+            axs[0].plot(r.t, 1e3 * r.norm_error, lw=0.8, alpha=0.6, label=f"seed {sd}")
+    axs[0].set(xlabel="t (s)", ylabel="norm error E_norm (mm)", title="norm error (eq 4.54)")
+    axs[1].set(xlabel="t (s)", ylabel="joint angle (rad)", title=f"joint angles (seed {seeds[0]})")
+    axs[2].set(xlabel="t (s)", ylabel="joint velocity (rad/s)", title=f"joint velocities (seed {seeds[0]})")
+    axs[0].legend(fontsize=7)
+    axs[1].legend(fontsize=7, ncol=2)
+    fig.suptitle(f"Fig 4.14: CMAC {CMAC_FIG_SIZE}^5 (N_l = {CMAC_LAYERS}) after {CMAC_FIG_CYCLES} cycles")
+    return plotting.stamp(fig, seeds=seeds)
+
+
+def hcf_runs(seeds=None) -> list[RunResult]:
+    seeds = default_seeds() if seeds is None else list(seeds)
+    return [run("hcfcmac", HCF_FIG_SIZE, sd, FIG_CYCLES, 1, LOG_EVERY) for sd in seeds]
+
+
+def _per_checkpoint(seeds, what: str, ylabel: str, title: str, fig_id: str):
+    seeds = default_seeds() if seeds is None else list(seeds)
+    runs = hcf_runs(seeds)
+    fig, axs = plotting.subplots(1, len(FIG_CYCLES), figsize=(12, 3.4), sharey=True)
+    for ax, c in zip(axs, FIG_CYCLES):
+        if what == "norm":
+            for res in runs:
+                r = res.rollouts[c]
+                ax.plot(r.t, 1e3 * r.norm_error, lw=0.9, label=f"seed {res.seed}")
+        else:
+            r = runs[0].rollouts[c]
+            data, t = (r.q, r.t) if what == "angles" else (r.qdot, r.t[1:])
+            for j in range(data.shape[1]):
+                ax.plot(t, data[:, j], lw=1, label=f"joint {j + 1}")
+        ax.set(xlabel="t (s)", title=f"{c} cycles")
+    axs[0].set_ylabel(ylabel)
+    axs[0].legend(fontsize=7)
+    sub = "" if what == "norm" else f" (seed {seeds[0]})"
+    fig.suptitle(f"{fig_id}: {title}, HCFCMAC {HCF_FIG_SIZE}^5{sub}")
+    return plotting.stamp(fig, seeds=seeds)
+
+
+@register("fig4.15", kind="figure", chapter=4, title="HCFCMAC joint velocities after 100/1000/3000 cycles")
+def fig4_15(seeds=None):
+    return _per_checkpoint(seeds, "velocities", "joint velocity (rad/s)", "joint velocities", "Fig 4.15")
+
+
+@register("fig4.16", kind="figure", chapter=4, title="HCFCMAC joint angles after 100/1000/3000 cycles")
+def fig4_16(seeds=None):
+    return _per_checkpoint(seeds, "angles", "joint angle (rad)", "joint angles", "Fig 4.16")
+
+
+@register("fig4.17", kind="figure", chapter=4, title="HCFCMAC norm error after 100/1000/3000 cycles")
+def fig4_17(seeds=None):
+    return _per_checkpoint(seeds, "norm", "norm error E_norm (mm)", "norm error (eq 4.54)", "Fig 4.17")
+
+
+@register("fig4.18", kind="figure", chapter=4, title="HCFCMAC average error over 3000 cycles")
+def fig4_18(seeds=None):
+    """Eq 4.55 per cycle on the training samples (one-step error of the network's initial solution),
+    mean ± std over seeds, HCFCMAC 5^5 vs CMAC 7^5 (N_l = 4) trained as long; dots: closed-loop E_av."""
+    seeds = default_seeds() if seeds is None else list(seeds)
+    runs = {"HCFCMAC": hcf_runs(seeds),
+            "CMAC": [run("cmac", CMAC_FIG_SIZE, sd, FIG_CYCLES, CMAC_LAYERS, LOG_EVERY) for sd in seeds]}
+    fig, ax = plotting.subplots(figsize=(7, 4))
+    for name, rr in runs.items():
+        cyc = np.array(rr[0].log.cycle)
+        E = 1e3 * np.array([r.log.e_av for r in rr])
+        col = plotting.MODEL_COLORS[name]
+        lab = f"{name} {HCF_FIG_SIZE}^5" if name == "HCFCMAC" else f"CMAC {CMAC_FIG_SIZE}^5 (N_l = {CMAC_LAYERS})"
+        ax.plot(cyc, E.mean(0), color=col, label=lab + ": training samples (one step)")
+        ax.fill_between(cyc, E.mean(0) - E.std(0), E.mean(0) + E.std(0), color=col, alpha=0.2)
+        for c in FIG_CYCLES:
+            ea = [r.metrics(c)["e_av_mm"] for r in rr]
+            ax.errorbar(c, np.mean(ea), yerr=np.std(ea), fmt="o", color=col, capsize=3,
+                        label=lab + ": closed-loop test" if c == FIG_CYCLES[0] else None)
+    ax.axhline(0.1, color="0.4", ls="--", lw=1, label="0.1 mm (thesis claim)")
+    ax.set(xscale="log", yscale="log", xlabel="training cycle", ylabel="average error E_av (mm)",
+           title="Fig 4.18: average error (eq 4.55)")
+    ax.legend(fontsize=7)
+    return plotting.stamp(fig, seeds=seeds)
+
+
+# ---------------------------------------------------------------------------------------------
+# explorer support
+# ---------------------------------------------------------------------------------------------
+def track_circle(res: RunResult, center: tuple[float, float], radius: float) -> tuple[CircleTrajectory, Rollout]:
+    """Run a trained controller on another circle (starting from the IK posture of its start point
+    closest to the training posture). Raises ValueError if the circle leaves the workspace."""
+    s = setup(res.seed)
+    traj = CircleTrajectory(center=tuple(center), radius=float(radius))
+    traj.check_reachable(s.arm)
+    q0 = s.arm.ik(traj.position(0.0), q0=s.q0, q_home=s.q0, null_gain=0.5, max_iter=5000)
+    return traj, res.controller.rollout(traj, q0, n_periods=1.0)
+
+
+def draw_tracking(res: RunResult, center=(0.47, 0.23), radius=0.25, fig=None):
+    """Static view for the explorer: arm snapshots along the run, desired vs actual path, norm error."""
+    traj, r = track_circle(res, center, radius)
+    if fig is None:
+        fig, axs = plotting.subplots(1, 2, figsize=(10, 4.2))
+    else:
+        axs = fig.subplots(1, 2)
+    ax = axs[0]
+    ax.plot(r.xd[:, 0], r.xd[:, 1], "--", color="tab:red", lw=1, label="desired")
+    ax.plot(r.x[:, 0], r.x[:, 1], color="tab:green", lw=1.2, label="actual end effector")
+    for k in np.linspace(0, r.t.size - 1, 6).astype(int):
+        draw_arm(ax, res.controller.arm, r.q[k], color="0.3", alpha=0.35 + 0.65 * k / (r.t.size - 1), lw=1.5)
+    s = setup(res.seed)
+    train = s.path.xd
+    ax.plot(train[:, 0], train[:, 1], ":", color="0.6", lw=1, label="training circle")
+    _axes_arm(ax)
+    ax.legend(fontsize=7, loc="upper right")
+    axs[1].plot(r.t, 1e3 * r.norm_error, color="tab:green")
+    axs[1].set(xlabel="t (s)", ylabel="norm error (mm)", yscale="log",
+               title=f"{res.label}: max {1e3 * r.norm_error.max():.3g} mm")
+    return plotting.stamp(fig, seeds=res.seed)
