@@ -173,3 +173,22 @@ def test_height_learner_only_used_on_crossing_steps():
     assert a.shape == (2, 3)
     assert a[0, 2] == cfg.default_height  # far away: keep the initial height
     assert cfg.height_range[0] <= a[1, 2] <= cfg.height_range[1]
+
+
+def test_planner_with_whole_gaits_for_the_biped_chapter():
+    """§6.4: five reference gaits (L, T, h) as the actions of one learner, 5 × 3 rules, Gaussian speeds."""
+    gaits = np.array([[0.50, 0.65, 0.32], [0.48, 0.65, 0.38], [0.61, 0.58, 0.52], [0.496, 0.56, 0.57],
+                      [0.482, 0.48, 0.62]])
+    cfg = StepOverConfig(mode="length_time_height", d0=1.5, obstacle_length=0.1, obstacle_height=0.3,
+                         velocity=GaussianVelocity(0.2, 0.02), length_range=(0.48, 0.61), time_range=(0.48, 0.65),
+                         height_range=(0.32, 0.62))
+    planner = FootstepPlanner(cfg, learner="sofql", n_d=5, n_v=3, actions=gaits, seed=0)
+    assert planner.height_learner is None and planner.rule_base.n_rules == 15
+    log = planner.train(30)
+    assert len(log.sum_dq) == 30 and np.all(np.isfinite(log.sum_dq))
+    a = planner.greedy_actions(np.array([[1.0, 0.2]]))
+    assert a.shape == (1, 3)
+    # the global action is a convex combination of the gaits
+    assert np.all(a >= gaits.min(axis=0) - 1e-12) and np.all(a <= gaits.max(axis=0) + 1e-12)
+    with pytest.raises(ValueError, match="column"):
+        FootstepPlanner(cfg.with_(mode="length_time"), actions=gaits)

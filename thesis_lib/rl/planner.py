@@ -56,7 +56,10 @@ class FootstepPlanner:
     (default ``cfg.d0`` and the velocity law's maximum). gamma, beta, epsilon: §5.7 values 0.8, 0.1, 0.1
     (ε = probability of a random local action). n_length, n_time: candidate grid sizes.
     density: SOFQL database density parameter (scaled units). n_height_mf: MFs of the step length
-    input of the height learner (11, §5.7.3). seed: int or Generator.
+    input of the height learner (11, §5.7.3). actions: explicit candidate actions instead of the grid —
+    ``(J, 1)`` lengths, ``(J, 2)`` (L, T) pairs, or, in mode ``"length_time_height"``, ``(J, 3)`` whole gaits
+    (L, T, h) chosen by one learner without a separate height learner (§6.4, Table 6.2). seed: int or
+    Generator.
     """
 
     def __init__(self, cfg: StepOverConfig, *, learner: str = "sofql", n_d: int = 11, n_v: int = 6,
@@ -81,8 +84,14 @@ class FootstepPlanner:
             if acts.shape[0] == 1 and acts.shape[1] > 1 and cfg.action_dim == 1:
                 acts = acts.T
         self.step_dim = 1 if cfg.mode == "length" else 2
+        # mode "length_time_height" with (L, T, h) candidates (e.g. the reference gaits of Table 6.2):
+        # one learner chooses whole gaits and no separate height learner is used
+        full_gaits = cfg.mode == "length_time_height" and acts.shape[1] == 3
+        if full_gaits:
+            self.step_dim = 3
         if acts.shape[1] != self.step_dim:
-            raise ValueError(f"actions must have {self.step_dim} column(s) for mode {cfg.mode!r}, got {acts.shape[1]}")
+            raise ValueError(f"actions must have {self.step_dim} column(s) for mode {cfg.mode!r}"
+                             f"{' (or 3 for whole gaits)' if cfg.mode == 'length_time_height' else ''}, got {acts.shape[1]}")
         kw = dict(gamma=gamma, beta=beta, epsilon=epsilon, exploration=exploration, P=P)
         self.learner_kind = learner
         if learner == "sofql":
@@ -92,7 +101,7 @@ class FootstepPlanner:
         else:
             self.step_learner = FuzzyQLearner(self.rule_base, acts, crisp=(learner == "tabular"), seed=self.rng, **kw)
         self.height_learner: FuzzyQLearner | None = None
-        if cfg.mode == "length_time_height":
+        if cfg.mode == "length_time_height" and not full_gaits:
             hb = RuleBase([TriangularPartition.uniform(*cfg.length_range, n_height_mf, name="L_s"),
                            TriangularPartition.uniform(0.0, max(v_max, 1e-6), n_v, name="v_o")])
             heights = np.array([0.06, 0.08, 0.1, 0.125, 0.15, 0.175])
@@ -102,7 +111,7 @@ class FootstepPlanner:
 
     # ------------------------------------------------------------------ acting
     def _step_time(self, a: NDArray[np.float64]) -> NDArray[np.float64]:
-        return a[..., 1] if self.step_dim == 2 else np.full(a.shape[:-1], self.cfg.fixed_time)
+        return a[..., 1] if self.step_dim >= 2 else np.full(a.shape[:-1], self.cfg.fixed_time)
 
     def crossing(self, obs: ArrayLike, L: ArrayLike, T: ArrayLike) -> NDArray[np.bool_]:
         """Whether a step of length L, duration T is predicted to land beyond the obstacle's near edge."""
