@@ -1,13 +1,13 @@
 # Chapter 3 errata, §3.3 (Q-learning, Watkins's Q(lambda)). Schema: docs/CONTRACT.md.
 - where: eq 3.4 ("Q-learning transition rule")
-  printed: "Q(state, action) = R(state, action) + gamma * Max[Q(next state, all actions)]"
+  printed: "Q(s, a) = R(s, a) + γ max Q(s', all actions)"
   problem: stated as an assignment without a learning rate; it is the Bellman optimality equation of a deterministic
     world (the fixed point of Q-learning with β = 1), not an update that converges for stochastic transitions
   choice: shown as a fixed point - repeated application on a tiny deterministic chain converges to a table that satisfies
     3.4 exactly; the learning-rate form is eq 5.2
   checked_in: ch03_q_lambda.ipynb
 - where: §3.3, learning rate
-  printed: "A learning rate between 0 and 1 indicates that the Q-values are not updated"
+  printed: 'a learning rate "between 0 and 1" means the Q-values "are not updated"'
   problem: a learning rate of 0 means no update; values in (0, 1] do update (1 replaces the old value)
   choice: β in (0, 1], β = 0 rejected with a ValueError
   checked_in: ch03_q_lambda.ipynb

@@ -20,7 +20,7 @@
     better than a move, and the greedy path is a BFS shortest path
   checked_in: ch05_footstep_planning.ipynb
 - where: §5.3.2, text after Fig 5.5
-  printed: "reinforcement signal is 0 in all states, except in case of failure, where it takes the value -1"
+  printed: 'the signal is "0 in all states" and -1 "in case of failure"'
   problem: contradicts eq 5.11 and the next paragraph ("the reward is minus for every step") (inventory C15)
   choice: Figs 5.5-5.6 use eq 5.11 (repaired as above); the avoidance design is available as reward="avoidance"
   checked_in: ch05_footstep_planning.ipynb
@@ -54,7 +54,7 @@
     local action
   checked_in: ch05_footstep_planning.ipynb
 - where: eq 5.9
-  printed: "r is the discount factor ... V_max(s') defined the maximum Q-value for the activated role"
+  printed: "r is the discount factor ... V_max(s') = maximum Q-value for the activated role"
   problem: r is the reward (inventory C22); V_max is loosely defined
   choice: V(s') = Σ_i α_i(s') max_j q[i, j] (Glorennec and Jouffe), 0 at a terminal state
   checked_in: ch05_footstep_planning.ipynb
@@ -67,12 +67,12 @@
     action) by the summed strengths (reduces to eq 5.10 for a single sample)
   checked_in: ch05_footstep_planning.ipynb
 - where: §5.6.1 vs §5.7 (rule count)
-  printed: '"6 triangular MFs for d_o and 6 for v_o" vs "66 (membership function, 6 for v_o and 11 for d_o)"'
+  printed: '"6 triangular MFs for d_o and 6 for v_o" vs "66" rules, "6 for v_o and 11 for d_o"'
   problem: 6 × 6 = 36 rules contradicts 66 = 6 × 11 (inventory C7); no MF centres or ranges
   choice: 11 uniform triangular MFs for d_o on [0, d0] and 6 for v_o on [0, v_max] (66 rules), shoulders at both ends
   checked_in: ch05_footstep_planning.ipynb
 - where: §5.7, P_ε
-  printed: "P_ε is equal to 0.1, which means that the random exploration is privileged"
+  printed: 'P_ε = 0.1, so that random exploration "is privileged"'
   problem: only consistent if P_ε is the greedy probability; under ε-greedy, 0.1 favours exploitation (inventory C14)
   choice: ε = 0.1 is the probability of a random local action; the other reading (ε = 0.9) is trained as a comparison
   checked_in: ch05_footstep_planning.ipynb
@@ -90,7 +90,7 @@
     §5.6), or if the swing arc hits a non-flat obstacle
   checked_in: ch05_footstep_planning.ipynb
 - where: §5.7.2 reward for (L_S, T_S) pairs
-  printed: "x'_r <= (x'_o n.T_s.v_o) ... x'_r > ((x_o + L_o)) and x'_r > ((x_o L_S))"
+  printed: "thresholds x'_r <= (x'_o n.T_s.v_o); step-over test x'_r > x_o + L_o together with x'_r > (x_o L_S)"
   problem: the minus signs are lost, n and m have no values, the "suitable" reward and the crash reward are not
     printed, and the second step-over condition is redundant
   choice: same thresholds as eq 5.14 with Δt = T_s, n = 1.2, m = 1.1, +1 for "suitable", -2 for a crash, step-over
@@ -123,7 +123,7 @@
     100, 200, 600 episodes in full mode; the four thesis success rates are shown beside ours as not reproducible
   checked_in: ch05_footstep_planning.ipynb
 - where: §5.8c, random velocity
-  printed: "sum of a constant value that equals to 0.12 m/s and random velocity value included in [0...0.35] m/s"
+  printed: '"0.12 m/s" plus a random value "included in [0...0.35] m/s"'
   problem: whether the random part is drawn once per episode or at every step is not said
   choice: redrawn at every step (RandomStepVelocity); the observation v_o is the speed measured over the previous step
   checked_in: ch05_footstep_planning.ipynb
