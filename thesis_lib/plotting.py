@@ -16,6 +16,7 @@ if not matplotlib.get_backend().lower().startswith(("module://matplotlib_inline"
 
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.layout_engine import ConstrainedLayoutEngine  # noqa: E402
 
 STYLE: dict[str, Any] = {
     "figure.dpi": 100,
@@ -66,7 +67,17 @@ def provenance(seeds: Sequence[int] | int | None = None, extra: str = "") -> str
 
 
 def stamp(fig: Figure, seeds: Sequence[int] | int | None = None, extra: str = "") -> Figure:
-    """Write the provenance text in the bottom-right corner of ``fig`` and return it."""
+    """Write the provenance text in the bottom-right corner of ``fig`` and return it.
+
+    With constrained layout the axes are shrunk to leave a thin strip for the stamp, so it never covers
+    tick labels; other layouts get the strip through ``subplots_adjust``.
+    """
+    engine = fig.get_layout_engine()
+    if isinstance(engine, ConstrainedLayoutEngine):
+        engine.set(rect=(0.0, 0.025, 1.0, 0.975))
+    elif engine is None:
+        bottom = fig.subplotpars.bottom
+        fig.subplots_adjust(bottom=min(bottom + 0.03, 0.5))
     fig.text(0.995, 0.002, provenance(seeds, extra), ha="right", va="bottom", fontsize=6, color="0.45",
              alpha=0.9)
     return fig
