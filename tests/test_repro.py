@@ -111,3 +111,23 @@ def test_exact_verdict_is_tolerance_test(thesis: float, diff: float, tol: float)
     assert d is not None
     assert (verdict == repro.REPRODUCED) == (abs(d) <= tol + 1e-12 * max(1.0, abs(thesis)))
     assert verdict in (repro.REPRODUCED, repro.DIFFERS)
+
+
+def test_errata_references_exist() -> None:
+    """A registry row that calls its printed value an erratum must point at a real errata entry."""
+    wheres = set()
+    for path in (config.DATA_DIR / "errata").glob("*.yaml"):
+        for entry in yaml.safe_load(path.read_text(encoding="utf-8")) or []:
+            wheres.add(str(entry["where"]))
+    for row in repro.load_reported().values():
+        if row.erratum:
+            assert row.erratum in wheres, f"{row.id}: erratum {row.erratum!r} is not a 'where' in data/errata/"
+            assert row.kind == "exact", f"{row.id}: only exact rows need an erratum to differ"
+
+
+def test_erratum_is_named_in_the_reason(registry: Path, tmp_path: Path) -> None:
+    rows = [dict(ROWS[0], erratum="Table 9.1")]
+    (registry / "ch09.yaml").write_text(yaml.safe_dump(rows))
+    repro.record("tab9.1.a", 12)
+    row = repro.compare().set_index("id").loc["tab9.1.a"]
+    assert row["verdict"] == repro.DIFFERS and "erratum (Table 9.1)" in row["reason"]

@@ -21,10 +21,10 @@ def test_every_row_has_result_or_reason() -> None:
 
 
 def test_exact_rows_match() -> None:
+    """Exact rows must be reproduced, unless the row names a documented erratum (the printed value is
+    itself wrong, e.g. an 11-entry vector for 12 hypercubes): then the difference is the finding."""
     rows = repro.load_reported()
     df = repro.compare().set_index("id")
     for rid, ref in rows.items():
-        if ref.kind == "exact" and df.loc[rid, "ours"] is not None and df.loc[rid, "verdict"] in (
-                repro.REPRODUCED, repro.DIFFERS):
-            assert df.loc[rid, "verdict"] == repro.REPRODUCED, (
-                f"{rid}: exact row differs: thesis {ref.value}, ours {df.loc[rid, 'ours']}")
+        if ref.kind == "exact" and df.loc[rid, "verdict"] == repro.DIFFERS and not ref.erratum:
+            raise AssertionError(f"{rid}: exact row differs: thesis {ref.value}, ours {df.loc[rid, 'ours']}")

@@ -15,6 +15,7 @@ Row schema (validated by :func:`load_reported`)::
     note: ...               # optional
     missing_information: ...  # optional — why it cannot be reproduced
     pending: ...            # optional — why no notebook computes it yet (e.g. chapter not built)
+    erratum: ...            # optional — the `where` of a data/errata entry saying the printed value is wrong
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ from thesis_lib import __version__, config
 ID_PATTERN = re.compile(r"^(fig|tab|sec|eq)(\d+)\.[A-Za-z0-9_.^+\-()]+$")
 KINDS = ("exact", "stochastic", "qualitative")
 REQUIRED = ("id", "value", "unit", "source", "kind", "tolerance")
-OPTIONAL = ("note", "missing_information", "pending")
+OPTIONAL = ("note", "missing_information", "pending", "erratum")
 
 REPRODUCED = "reproduced"
 CLOSE = "close"
@@ -71,6 +72,7 @@ class Reported:
     note: str = ""
     missing_information: str = ""
     pending: str = ""
+    erratum: str = ""
 
     @property
     def chapter(self) -> int:
@@ -121,7 +123,7 @@ def _validate_row(row: Any, where: str) -> Reported:
         id=rid, value=value, unit=row["unit"], source=row["source"], kind=kind,
         tolerance=None if tol is None else float(tol),
         note=str(row.get("note") or ""), missing_information=str(row.get("missing_information") or ""),
-        pending=str(row.get("pending") or ""),
+        pending=str(row.get("pending") or ""), erratum=str(row.get("erratum") or ""),
     )
 
 
@@ -279,6 +281,8 @@ def judge(ref: Reported, result: dict[str, Any] | None) -> tuple[str, str, float
         return REPRODUCED, f"|difference| ≤ tolerance {tol:g}", diff
     if ref.kind == "stochastic" and abs(diff) <= 3 * tol:
         return CLOSE, f"within 3 × tolerance {tol:g}", diff
+    if ref.erratum:
+        return DIFFERS, f"|difference| > tolerance {tol:g}; the printed value is an erratum ({ref.erratum})", diff
     return DIFFERS, f"|difference| > tolerance {tol:g}", diff
 
 

@@ -14,6 +14,7 @@
   source: §3.2.1 (printed selection vector)
   kind: exact
   tolerance: 0
+  erratum: "§3.2.1, selection vector of the (v1, v2) = (1, 1) example"
   note: The printed vector [1 0 0 0 0 0 1 1 0 0 0] has 11 entries for a list of 12 hypercubes; ours is the length of the
     selection vector computed by the code.
 - id: fig3.4.vector_ones

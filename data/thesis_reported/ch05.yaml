@@ -112,6 +112,7 @@
   source: §5.8a (printed '1.1m')
   kind: exact
   tolerance: 0.1
+  erratum: "§5.8a, threshold speed"
   note: Speed above which 'no solution exists', printed with unit m and outside the tested range (0, 0.3) m/s
     (inventory C11). Ours - the largest speed up to which every constant speed admits a step sequence, exhaustive
     search over the five §5.7 step lengths, T = 1 s, obstacle 0.2 m, d0 = 2 m.
