@@ -64,7 +64,7 @@
 - id: fig3.4
   number: '3.4'
   type: figure
-  caption: Mapping and signal propagation for a basic CMAC (adapted from C.M. Lin 2004)
+  caption: "Basic CMAC signal path: input → hypercube selection → memory → output (after C.M. Lin 2004)"
   section: Ch3 §3.2.1
   kind: MIXED
 - id: fig3.5
