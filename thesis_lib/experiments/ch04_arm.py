@@ -431,7 +431,7 @@ def draw_tracking(res: RunResult, center=(0.47, 0.23), radius=0.25, fig=None):
     ax.plot(train[:, 0], train[:, 1], ":", color="0.6", lw=1, label="training circle")
     _axes_arm(ax)
     ax.legend(fontsize=7, loc="upper right")
-    axs[1].plot(r.t, 1e3 * r.norm_error, color="tab:green")
+    axs[1].plot(r.t[1:], 1e3 * r.norm_error[1:], color="tab:green")
     axs[1].set(xlabel="t (s)", ylabel="norm error (mm)", yscale="log",
                title=f"{res.label}: max {1e3 * r.norm_error.max():.3g} mm")
     return plotting.stamp(fig, seeds=res.seed)
