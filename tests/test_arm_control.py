@@ -164,3 +164,14 @@ def test_registry_cor_rows_equal_trained_over_total():
         assert abs(ratio - by_id[f"tab4.3.{net}.COR"]) <= 0.0105, net
         m = int(net.split("_")[1].split("^")[0])
         assert by_id[f"tab4.3.{net}.total_cells"] == m**5
+
+
+def test_sparse_memory_costs_only_touched_cells(setup):
+    q0, path, lo, hi = setup
+    for kind in ("cmac", "hcfcmac"):
+        net = build_network(kind, 10, lo, hi, 15)
+        ctrl = LearnedIKController(ARM, net, q0)
+        ctrl.train(path, n_cycles=2)
+        assert total_cells(net) == 10**5
+        # rows physically allocated = cells touched, a small fraction of the 10^5-cell table
+        assert net.n_cells == net.n_touched < 0.05 * 10**5
