@@ -50,7 +50,7 @@
   choice: "the network quantises the 5 joint angles; each cell stores an affine local inverse model [G | b] (15 outputs) and ΔX enters linearly: Δθ = G(θ)ΔX + b(θ)"
   checked_in: ch04_arm_control.ipynb
 - where: §4.6.5a (inventory C3)
-  printed: "the number of memory is 10^4 as showed in table 4.2"
+  printed: "CMAC memory of 10^4 cells, citing table 4.2 (§4.6.5a)"
   problem: Table 4.2 is the DH table; the results table is 4.3 and has no 10^4 row
   choice: Fig 4.14 uses CMAC 7^5 (the Table 4.3 row closest to 10^4)
   checked_in: ch04_arm_control.ipynb
@@ -60,7 +60,7 @@
   choice: "7^5, 8^5, 7,776; the 0.1591 kept as printed and flagged"
   checked_in: ch04_arm_control.ipynb
 - where: Table 4.3, AJA/AJV columns
-  printed: "The system performance is measured by average of joint angle (AJA) and average of joint velocity (AJV)"
+  printed: "performance measured by AJA (mean joint angle) and AJV (mean joint velocity)"
   problem: mean joint angle and speed are not performance measures; 'better' and 'optimal' have no criterion
   choice: added the mean and max norm error (eq 4.54) of a closed-loop test as the accuracy columns
   checked_in: ch04_arm_control.ipynb
