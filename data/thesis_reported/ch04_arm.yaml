@@ -382,8 +382,9 @@
   source: §4.6.5b, §4.7
   kind: qualitative
   tolerance: null
-  note: The thesis's own numbers contradict it (0.18 mm max with CMAC vs about 0.3 mm with HCFCMAC, C5). Judged by the
-    closed-loop max norm error of the Fig 4.14 and Fig 4.17 runs.
+  note: 'The thesis''s own numbers contradict it (0.18 mm max with CMAC vs about 0.3 mm with HCFCMAC, C5). Judged by
+    the closed-loop max norm error of the Fig 4.14 and Fig 4.17 runs: HCFCMAC must be lower by more than the larger seed-to-seed
+    standard deviation.'
 - id: sec4.6.4.cycle_time
   value: 4.5
   unit: s
