@@ -11,7 +11,6 @@ from hypothesis import strategies as st
 from thesis_lib import config
 from thesis_lib.robots.arm import CircleTrajectory, PlanarArm
 from thesis_lib.robots.arm_control import (
-    HCFCMACBatchAdapter,
     LearnedIKController,
     Refinement,
     average_error,
@@ -110,7 +109,8 @@ def test_cor_is_trained_over_total_cells(setup):
     assert cell_occupancy_rate(net) == pytest.approx(distinct / 7**5)
 
 
-def test_hcfcmac_adapter_matches_library_fit_and_predict(setup):
+def test_hcfcmac_trainer_on_arm_data_matches_fit(setup):
+    """The controller's fixed-set trainer and HCFCMAC.fit(batch_size=None) give the same network."""
     q0, path, lo, hi = setup
     Q = path.q[:-1]
     ctrl = LearnedIKController(ARM, build_network("cmac", 5, lo, hi, 15), q0)
@@ -118,14 +118,13 @@ def test_hcfcmac_adapter_matches_library_fit_and_predict(setup):
     n1 = build_network("hcfcmac", 4, lo, hi, 15)
     n1.fit_quantisation(Q, Y)
     n2 = copy.deepcopy(n1)
-    ad = HCFCMACBatchAdapter(n2)
-    ad.set_training_set(Q)
+    tr = n2.trainer(Q)
     for _ in range(3):
         n1.fit(Q, Y, epochs=1, lr=0.1, batch_size=None)
-        ad.epoch(Y, 0.1)
+        tr.epoch(Y, 0.1)
     X = Q[::9] + 0.01
     assert np.allclose(n1.predict(X), n2.predict(X), atol=1e-12)
-    assert np.allclose(ad.predict(X), n1.predict(X), atol=1e-12)
+    assert np.allclose(tr.predict(), n1.predict(Q), atol=1e-12)
     assert n1.n_touched == n2.n_touched
     assert total_cells(n1) == 4**5
 

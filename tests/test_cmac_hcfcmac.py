@@ -229,3 +229,48 @@ def test_fuzzy_online_step_equals_negative_gradient():
     f2.consequents = before["consequents"].copy()
     f2._step(np.repeat(x, 2, axis=0), np.repeat(t, 2, axis=0), 0.3)  # 2 identical rows: mean = one step
     np.testing.assert_allclose(f2.consequents, f.consequents, atol=1e-12)
+
+
+def test_batch_fit_is_the_per_cell_average_of_single_sample_gradients():
+    """fit(batch_size=None) = one step of lr × (mean over the samples activating a cell of ∂E/∂row)."""
+    import copy
+
+    from thesis_lib.cmac import HCFCMAC
+
+    rng = np.random.default_rng(3)
+    X = rng.uniform(0, 1, (40, 2))
+    Y = np.sin(3 * X[:, :1]) + X[:, 1:] ** 2
+    net = HCFCMAC(4, 0.0, 1.0, dims=2, neighbourhood=0.4, memory="sparse")
+    net.fit_quantisation(X, Y)
+    net.fit(X, Y, epochs=2, lr=0.3, batch_size=None)  # move away from the default rows
+    ref = copy.deepcopy(net)
+    sums, counts = {}, {}
+    for x, y in zip(X, Y):
+        cells, g = ref.gradients(x, y)
+        for c, gi in zip(cells.tolist(), g):
+            sums[c] = sums.get(c, 0) + gi
+            counts[c] = counts.get(c, 0) + 1
+    lrv = ref._lr_vector(0.3)
+    for c in sums:
+        row = ref.memory.rows(np.array([c]), insert=False)[0]
+        ref.memory.data[row] -= lrv * sums[c] / counts[c]
+    ref._clamp(ref.memory.rows(np.array(sorted(sums)), insert=False))
+    net.fit(X, Y, epochs=1, lr=0.3, batch_size=None)
+    Xt = rng.uniform(0, 1, (25, 2))
+    assert np.allclose(net.predict(Xt), ref.predict(Xt), atol=1e-12)
+
+
+def test_active_sets_are_compact_boxes():
+    """Each sample's active set is its own neighbourhood box (no cell twice), padded only to the largest box."""
+    from thesis_lib.cmac import HCFCMAC
+
+    rng = np.random.default_rng(0)
+    X = rng.uniform(-1, 1, (60, 3))
+    net = HCFCMAC.uniform(6, -1.0, 1.0, dims=3, neighbourhood=0.5)
+    ids, mask = net.active(X)
+    sizes = mask.sum(axis=1)
+    assert ids.shape[1] == sizes.max()
+    for r, m in zip(ids, mask):
+        assert len(set(r[m].tolist())) == m.sum()
+    winners = net.quantize(X) @ net._strides
+    assert all(w in r[m] for w, r, m in zip(winners, ids, mask))

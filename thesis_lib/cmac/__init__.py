@@ -61,7 +61,9 @@ lr_rf=0.0, memory="dense"|"sparse", clip=False, init_bins=None)``
 
 Notes for online use (arm / biped): build the model, call ``fit_quantisation`` (HCFCMAC) on an initial
 batch, then stream ``partial_fit(x, y, lr)``; use ``memory="sparse"`` for large virtual tables and
-``clip=True`` if the state can leave the declared domain. ``AlbusCMAC.active_cells`` / ``n_touched`` and
+``clip=True`` if the state can leave the declared domain. For many batch epochs on one fixed set of
+inputs with targets that change between epochs (the arm controller), ``HCFCMAC.trainer(X)`` returns a
+``FixedSetTrainer`` that computes the active cells once (``.epoch(y, lr)``, ``.predict()``). ``AlbusCMAC.active_cells`` / ``n_touched`` and
 ``HCFCMAC.n_touched`` give the occupancy needed for Table 4.3-style "trained cells" counts.
 
 Metrics (``thesis_lib.cmac.metrics``): ``tae`` (4.39), ``rmse`` (4.40), ``relative_rms_error`` (4.37;
@@ -72,7 +74,7 @@ Memories (``thesis_lib.cmac.memory``): ``DenseMemory``, ``HashedMemory``, ``Spar
 
 from .albus import AlbusCMAC, CellGeometry, cell_geometry, memory_size
 from .fuzzy import FuzzyCMAC
-from .hcfcmac import HCFCMAC, Clustering1D, cluster_1d
+from .hcfcmac import HCFCMAC, Clustering1D, FixedSetTrainer, cluster_1d
 from .metrics import e_square, relative_rms_error, rmse, tae
 
 __all__ = [
@@ -81,6 +83,7 @@ __all__ = [
     "Clustering1D",
     "FuzzyCMAC",
     "HCFCMAC",
+    "FixedSetTrainer",
     "cell_geometry",
     "cluster_1d",
     "e_square",

@@ -54,10 +54,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _validate as V
-from .fuzzy import gaussian_log_activation, softmax_masked
+from .fuzzy import gaussian_log_activation
 from .memory import CellMemory, make_memory
 
-__all__ = ["Clustering1D", "HCFCMAC", "cluster_1d"]
+__all__ = ["Clustering1D", "FixedSetTrainer", "HCFCMAC", "cluster_1d"]
 
 
 # ==============================================================================================
@@ -406,9 +406,17 @@ class HCFCMAC:
         return self._active(self._inputs(X))
 
     def _active(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Active cells of each sample: the box of centroids within ``x ± N·D/2`` per axis, plus the winner.
+
+        Each sample's box is enumerated compactly (mixed-radix over its own per-axis counts), so the
+        result is padded only to the largest box of the batch, not to the product of the per-axis
+        maxima (which, in 5-D, can be a thousand times larger). Padding entries repeat the winner cell
+        and are masked out.
+        """
         n = X.shape[0]
         win = self._winner(X)
-        starts, counts = [], []
+        starts = np.empty((n, self.dims), dtype=np.int64)
+        counts = np.empty((n, self.dims), dtype=np.int64)
         for j in range(self.dims):
             half = 0.5 * self.neighbourhood * (self.high[j] - self.low[j])
             c = self.centroids[j]
@@ -416,38 +424,51 @@ class HCFCMAC:
             sp = np.searchsorted(c, X[:, j] + half, side="right")
             st = np.minimum(st, win[:, j])
             sp = np.maximum(sp, win[:, j] + 1)
-            starts.append(st)
-            counts.append(sp - st)
-        Ks = [int(c.max()) for c in counts]
-        ids = np.zeros((n,) + tuple(Ks), dtype=np.int64)
-        mask = np.ones((n,) + tuple(Ks), dtype=bool)
-        for j in range(self.dims):
-            off = np.arange(Ks[j])
-            shape = [1] * (self.dims + 1)
-            shape[j + 1] = Ks[j]
-            valid = off[None, :] < counts[j][:, None]
-            idx = np.where(valid, starts[j][:, None] + off[None, :], win[:, j : j + 1])
-            ids = ids + (idx * self._strides[j]).reshape((n,) + tuple(shape[1:]))
-            mask = mask & valid.reshape((n,) + tuple(shape[1:]))
-        return ids.reshape(n, -1), mask.reshape(n, -1)
+            starts[:, j] = st
+            counts[:, j] = sp - st
+        sizes = np.prod(counts, axis=1)
+        K = int(sizes.max()) if n else 1
+        k = np.arange(K)[None, :]
+        mask = k < sizes[:, None]
+        ids = np.zeros((n, K), dtype=np.int64)
+        radix = np.ones(n, dtype=np.int64)
+        for j in range(self.dims - 1, -1, -1):  # last axis varies fastest
+            digit = (k // radix[:, None]) % counts[:, j : j + 1]
+            ids += (starts[:, j : j + 1] + digit) * self._strides[j]
+            radix = radix * counts[:, j]
+        winner_id = (win * np.asarray(self._strides)[None, :]).sum(axis=1)
+        ids = np.where(mask, ids, winner_id[:, None])
+        return ids, mask
+
+    def _active_flat(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Active cells without padding: (sample index, cell id, row pointer), samples in order.
+
+        ``cells[ptr[i]:ptr[i + 1]]`` are the active cells of sample ``i`` (at least its winner).
+        """
+        ids, mask = self._active(X)
+        samp = np.nonzero(mask)[0]
+        ptr = np.concatenate([[0], np.cumsum(mask.sum(axis=1))])
+        return samp, ids[mask], ptr
 
     # ------------------------------------------------------------------ forward
-    def _forward_rows(self, X: np.ndarray, P: np.ndarray, mask: np.ndarray):
+    def _forward_flat(self, X: np.ndarray, samp: np.ndarray, P: np.ndarray, ptr: np.ndarray):
+        """Output of the weighted-ratio model on flat active sets: q (c,), y (n, k) and the row fields."""
         L = self.layout
-        wm, ws = P[..., L["w_m"]], P[..., L["w_sigma"]][..., 0]
-        m, s = P[..., L["centre"]], P[..., L["width"]]
-        logit = gaussian_log_activation(X[:, None, :], m, s) + np.log(ws)
-        q = softmax_masked(logit, mask)
-        y = np.einsum("nc,nck->nk", q, wm)
+        wm, ws = P[:, L["w_m"]], P[:, L["w_sigma"]][:, 0]
+        m, s = P[:, L["centre"]], P[:, L["width"]]
+        logit = np.log(ws) + gaussian_log_activation(X[samp], m, s)
+        starts = ptr[:-1]
+        w = np.exp(logit - np.maximum.reduceat(logit, starts)[samp])
+        q = w / np.add.reduceat(w, starts)[samp]
+        y = np.add.reduceat(q[:, None] * wm, starts, axis=0)
         return q, y, wm, ws, m, s
 
     def predict(self, X) -> np.ndarray:
         """Network output (see the module docstring). Shape (n,) or (n, k)."""
         self._require_axes()
         X = self._inputs(X)
-        ids, mask = self._active(X)
-        P = self.memory.read(ids)
-        y = self._forward_rows(X, P, mask)[1]
+        samp, cells, ptr = self._active_flat(X)
+        y = self._forward_flat(X, samp, self.memory.read(cells), ptr)[1]
         return y[:, 0] if self.n_outputs == 1 else y
 
     def activation_weights(self, X) -> tuple[np.ndarray, np.ndarray]:
@@ -458,22 +479,28 @@ class HCFCMAC:
         self._require_axes()
         X = self._inputs(X)
         ids, mask = self._active(X)
-        q = self._forward_rows(X, self.memory.read(ids), mask)[0]
-        return ids, np.where(mask, q, 0.0)
+        samp = np.nonzero(mask)[0]
+        ptr = np.concatenate([[0], np.cumsum(mask.sum(axis=1))])
+        q_flat = self._forward_flat(X, samp, self.memory.read(ids[mask]), ptr)[0]
+        q = np.zeros(mask.shape)
+        q[mask] = q_flat
+        return ids, q
 
-    def _grads(self, X, Y, P, mask):
-        """Gradient of E = ½‖e‖² w.r.t. the rows in P, shape like P (masked entries 0)."""
-        q, y, wm, ws, m, s = self._forward_rows(X, P, mask)
+    def _grads_flat(self, X, Y, samp, P, ptr) -> tuple[np.ndarray, np.ndarray]:
+        """Gradient of E = ½‖y_d − y‖² w.r.t. each flat active row (c, row_width), and the errors (n, k).
+
+        These are the rules 4.20-4.25 with the squares the print drops (see the ch04 notebook)."""
+        q, y, wm, ws, m, s = self._forward_flat(X, samp, P, ptr)
         E = Y - y
-        common = q * np.einsum("nck,nk->nc", wm - y[:, None, :], E)
+        Es = E[samp]
+        common = q * np.einsum("ck,ck->c", wm - y[samp], Es)
         G = np.zeros_like(P)
         L = self.layout
-        G[..., L["w_m"]] = -q[..., None] * E[:, None, :]
-        G[..., L["w_sigma"]] = -(common / ws)[..., None]
-        diff = X[:, None, :] - m
-        G[..., L["centre"]] = -common[..., None] * 2 * diff / s**2
-        G[..., L["width"]] = -common[..., None] * 2 * diff**2 / s**3
-        G[~mask] = 0.0
+        G[:, L["w_m"]] = -q[:, None] * Es
+        G[:, L["w_sigma"]] = -(common / ws)[:, None]
+        diff = X[samp] - m
+        G[:, L["centre"]] = -common[:, None] * 2 * diff / s**2
+        G[:, L["width"]] = -common[:, None] * 2 * diff**2 / s**3
         return G, E
 
     def gradients(self, x, y) -> tuple[np.ndarray, np.ndarray]:
@@ -483,9 +510,9 @@ class HCFCMAC:
         if X.shape[0] != 1:
             raise ValueError("gradients() takes a single sample")
         Y, _ = V.as_targets(np.reshape(y, (1, -1)), 1, self.n_outputs)
-        ids, mask = self._active(X)
-        G, _ = self._grads(X, Y, self.memory.read(ids), mask)
-        return ids[0][mask[0]], G[0][mask[0]]
+        samp, cells, ptr = self._active_flat(X)
+        G, _ = self._grads_flat(X, Y, samp, self.memory.read(cells), ptr)
+        return cells, G
 
     # ------------------------------------------------------------------ learning
     def _lr_vector(self, lr: float) -> np.ndarray:
@@ -551,8 +578,9 @@ class HCFCMAC:
             seed: int | np.random.Generator | None = None, callback=None) -> HCFCMAC:
         """Build the quantisation (if absent or ``refit_quantisation``) and learn for ``epochs`` passes.
 
-        ``batch_size=1`` is online gradient descent; ``None`` averages each cell's update over the
-        samples that activate it (vectorised), like ``AlbusCMAC.fit``.
+        ``batch_size=1`` is online gradient descent; otherwise each cell's update is averaged over the
+        samples of the batch that activate it (vectorised, like ``AlbusCMAC.fit``); ``None`` means one
+        batch of all samples (see :class:`FixedSetTrainer` to run many such epochs with changing targets).
         """
         lr = V.learning_rate("lr", lr)
         epochs = V.positive("epochs", epochs, integer=True, strict=False)
@@ -562,34 +590,78 @@ class HCFCMAC:
             self.fit_quantisation(X, Y)
         n = X.shape[0]
         bs = n if batch_size is None else V.positive("batch_size", batch_size, integer=True)
-        ids, mask = self._active(X)
-        rows = self.memory.rows(ids, insert=True)
-        lrv = self._lr_vector(lr)
         rng = np.random.default_rng(seed)
+        if bs == 1:
+            ids, mask = self._active(X)
+            rows = self.memory.rows(ids, insert=True)
+            lrv = self._lr_vector(lr)
+            for ep in range(epochs):
+                order = rng.permutation(n) if shuffle else np.arange(n)
+                self._online(X, Y, rows, mask, order, lrv)
+                if callback is not None:
+                    callback(ep, self)
+            return self
+        if bs >= n and not shuffle:
+            trainer = FixedSetTrainer(self, X)
+            for ep in range(epochs):
+                trainer.epoch(Y, lr)
+                if callback is not None:
+                    callback(ep, self)
+            return self
         for ep in range(epochs):
             order = rng.permutation(n) if shuffle else np.arange(n)
-            if bs == 1:
-                self._online(X, Y, rows, mask, order, lrv)
-            else:
-                for start in range(0, n, bs):
-                    idx = order[start : start + bs]
-                    self._batch_step(X[idx], Y[idx], rows[idx], mask[idx], lrv)
+            for start in range(0, n, bs):
+                idx = order[start : start + bs]
+                FixedSetTrainer(self, X[idx]).epoch(Y[idx], lr)
             if callback is not None:
                 callback(ep, self)
         return self
 
-    def _batch_step(self, X, Y, rows, mask, lrv) -> None:
-        data = self.memory.data
-        G, _ = self._grads(X, Y, data[rows], mask)
-        r = rows[mask]
-        g = G[mask]
-        uniq, inv = np.unique(r, return_inverse=True)
-        cnt = np.bincount(inv, minlength=uniq.size).astype(float)
-        acc = np.zeros((uniq.size, self.row_width))
-        np.add.at(acc, inv, g)
-        data[uniq] -= lrv * acc / cnt[:, None]
-        self._clamp(uniq)
+    def trainer(self, X) -> FixedSetTrainer:
+        """A :class:`FixedSetTrainer` for the training inputs ``X`` (needs the quantisation)."""
+        self._require_axes()
+        return FixedSetTrainer(self, self._inputs(X))
 
     def __repr__(self) -> str:
         return (f"HCFCMAC(n_clusters={self.n_clusters}, dims={self.dims}, n_outputs={self.n_outputs}, "
                 f"phi={self.phi}, neighbourhood={self.neighbourhood}, memory={self.memory_kind!r})")
+
+
+class FixedSetTrainer:
+    """Batch epochs of an :class:`HCFCMAC` on a fixed set of training inputs.
+
+    The active cells of every training input (eqs 4.29–4.30) and the per-cell averaging matrix are
+    computed once; each :meth:`epoch` then costs one forward pass and one sparse product, whatever the
+    targets. This is what ``HCFCMAC.fit(batch_size=None)`` runs, and what a controller that re-computes its
+    targets every cycle (the arm of §4.6) should hold on to. Touching the cells happens at construction,
+    exactly as ``fit`` does.
+    """
+
+    def __init__(self, net: HCFCMAC, X: np.ndarray) -> None:
+        from scipy import sparse
+
+        net._require_axes()
+        self.net = net
+        self.X = net._inputs(X)
+        self.samp, cells, self.ptr = net._active_flat(self.X)
+        self.rows = net.memory.rows(cells, insert=True)
+        self.uniq, inv = np.unique(self.rows, return_inverse=True)
+        cnt = np.bincount(inv, minlength=self.uniq.size).astype(float)
+        self._average = sparse.csr_matrix((1.0 / cnt[inv], (inv, np.arange(inv.size))),
+                                          shape=(self.uniq.size, inv.size))
+
+    def predict(self) -> np.ndarray:
+        """Network output on the training inputs, shape (n, k)."""
+        return self.net._forward_flat(self.X, self.samp, self.net.memory.data[self.rows], self.ptr)[1]
+
+    def epoch(self, y, lr: float) -> np.ndarray:
+        """One batch step with targets ``y`` (n,) or (n, k); returns the errors before the step."""
+        net = self.net
+        lr = V.learning_rate("lr", lr)
+        Y, _ = V.as_targets(y, self.X.shape[0], net.n_outputs)
+        data = net.memory.data
+        G, E = net._grads_flat(self.X, Y, self.samp, data[self.rows], self.ptr)
+        data[self.uniq] -= net._lr_vector(lr) * (self._average @ G)
+        net._clamp(self.uniq)
+        return E
+

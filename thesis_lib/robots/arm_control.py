@@ -45,11 +45,15 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .arm import CircleTrajectory, PlanarArm, pinv_2xn
+
+if TYPE_CHECKING:
+    from thesis_lib.cmac import FixedSetTrainer
 
 __all__ = [
     "Refinement",
@@ -65,7 +69,6 @@ __all__ = [
     "cell_occupancy_rate",
     "average_error",
     "total_cells",
-    "HCFCMACBatchAdapter",
 ]
 
 
@@ -362,11 +365,11 @@ class LearnedIKController:
         self.s = float(probe_step)
         self.n_out = 3 * self.n
         self.is_hcfcmac = hasattr(network, "fit_quantisation")
-        self._adapter: HCFCMACBatchAdapter | None = None
+        self._trainer: FixedSetTrainer | None = None  # HCFCMAC: active sets of the training path
         self.train_seconds = 0.0
 
     def _predict(self, Q: NDArray) -> NDArray:
-        return self._adapter.predict(Q) if self._adapter is not None else self.net.predict(Q)
+        return self.net.predict(Q)
 
     # ------------------------------------------------------------------ the network's local model
     def local_model(self, Q: ArrayLike) -> tuple[NDArray, NDArray]:
@@ -406,9 +409,9 @@ class LearnedIKController:
         """End-effector error (m) after one step of the network's initial solution from each sample."""
         Q = path.q[:-1]
         dX = path.xd[1:] - self.arm.fk(Q)
-        if self._adapter is not None and self._adapter._X is not None and self._adapter._X.shape == Q.shape \
-                and np.array_equal(self._adapter._X, np.clip(Q, self.net.low, self.net.high)):
-            out = self._adapter.predict_training_set()
+        if self._trainer is not None and self._trainer.X.shape == Q.shape \
+                and np.array_equal(self._trainer.X, self.net._inputs(Q)):
+            out = self._trainer.predict()
             G = out[:, : 2 * self.n].reshape(-1, self.n, 2)
             dq = np.einsum("mij,mj->mi", G, dX) + out[:, 2 * self.n :]
         else:
@@ -442,11 +445,10 @@ class LearnedIKController:
         if self.is_hcfcmac:
             if self.net.centroids is None:  # phase 1: quantisation from the training samples
                 self.net.fit_quantisation(Q, self.teacher_targets(Q))
-            self._adapter = HCFCMACBatchAdapter(self.net)
-            self._adapter.set_training_set(Q)
+            self._trainer = self.net.trainer(Q)
 
             def step(Y: NDArray) -> None:
-                self._adapter.epoch(Y, lr)
+                self._trainer.epoch(Y, lr)
         else:
 
             def step(Y: NDArray) -> None:
@@ -490,125 +492,3 @@ class LearnedIKController:
         return Rollout(t=t, q=Q, x=X, xd=xd, dt=traj.dt)
 
 
-# ---------------------------------------------------------------------------------------------
-# adapter: fast fixed-batch training / prediction for HCFCMAC (same model and rule as HCFCMAC.fit)
-# ---------------------------------------------------------------------------------------------
-class HCFCMACBatchAdapter:
-    """Fast epochs of ``HCFCMAC.fit(batch_size=None)`` on a fixed training set, and fast prediction.
-
-    ``HCFCMAC._active`` pads every sample's activation box to the product of the per-dimension
-    *maximum* counts (for 10 clusters per joint on the arm data: 52 488 padded entries per sample for
-    ≈ 50 valid ones), which makes one epoch on 400 samples take seconds. This adapter enumerates only
-    the valid cells of each box (same rule: centroids within ``x ± 0.5·N·D`` plus the winner), stores
-    them in a compressed (CSR-like) layout, and applies exactly the update of ``HCFCMAC._batch_step``
-    (gradients of the weighted-ratio output, averaged per cell over the samples that activate it, the
-    same learning-rate vector and the same floors). It reads and writes the network's own memory, so
-    ``n_touched``, ``predict`` and everything else of the wrapped network stay valid.
-    ``tests/test_arm_control.py`` checks it against ``HCFCMAC.fit`` and ``HCFCMAC.predict``.
-    """
-
-    def __init__(self, net):
-        if getattr(net, "centroids", None) is None:
-            raise RuntimeError("the HCFCMAC needs its quantisation (fit_quantisation) before the adapter")
-        self.net = net
-        self._X = None
-
-    # -- active sets without padding
-    def active_flat(self, X: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
-        """(sample index, virtual cell id, row pointer) of all valid active cells of inputs ``X``."""
-        net = self.net
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        win = net.quantize(X)  # validates / clips
-        Xc = np.clip(X, net.low, net.high) if net.clip else X
-        shape = tuple(len(c) for c in net.centroids)
-        ranges = []
-        for j, c in enumerate(net.centroids):
-            half = 0.5 * net.neighbourhood * (net.high[j] - net.low[j])
-            st = np.minimum(np.searchsorted(c, Xc[:, j] - half, side="left"), win[:, j])
-            sp = np.maximum(np.searchsorted(c, Xc[:, j] + half, side="right"), win[:, j] + 1)
-            ranges.append((st, sp))
-        samp, cells = [], []
-        for s in range(X.shape[0]):
-            axes = [np.arange(st[s], sp[s]) for st, sp in ranges]
-            grid = np.meshgrid(*axes, indexing="ij")
-            ids = np.ravel_multi_index(tuple(g.ravel() for g in grid), shape)
-            cells.append(ids)
-            samp.append(np.full(ids.size, s))
-        cells = np.concatenate(cells).astype(np.int64)
-        samp = np.concatenate(samp)
-        counts = np.bincount(samp, minlength=X.shape[0])
-        ptr = np.concatenate([[0], np.cumsum(counts)])
-        return samp, cells, ptr
-
-    def _forward(self, X, samp, P, ptr):
-        L = self.net.layout
-        wm, ws = P[:, L["w_m"]], P[:, L["w_sigma"]][:, 0]
-        m, s = P[:, L["centre"]], P[:, L["width"]]
-        z = (X[samp] - m) / s
-        logit = -np.sum(z * z, axis=1) + np.log(ws)
-        mx = np.maximum.reduceat(logit, ptr[:-1])
-        w = np.exp(logit - mx[samp])
-        q = w / np.add.reduceat(w, ptr[:-1])[samp]
-        y = np.add.reduceat(q[:, None] * wm, ptr[:-1], axis=0)
-        return q, y, wm, ws, m, s
-
-    def predict(self, X: ArrayLike) -> NDArray[np.float64]:
-        """Same output as ``HCFCMAC.predict`` (shape (n, k)), without padding."""
-        net = self.net
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        samp, cells, ptr = self.active_flat(X)
-        Xc = np.clip(X, net.low, net.high) if net.clip else X
-        rows = net.memory.rows(cells, insert=False)
-        missing = rows < 0
-        P = np.empty((cells.size, net.row_width))
-        P[~missing] = net.memory.data[rows[~missing]]
-        if missing.any():  # untouched cells hold the network's default row
-            P[missing] = net._default_rows(cells[missing])
-        return self._forward(Xc, samp, P, ptr)[1]
-
-    # -- training
-    def set_training_set(self, X: ArrayLike) -> None:
-        """Fix the training inputs; allocates (touches) their active cells as ``HCFCMAC.fit`` does."""
-        from scipy import sparse
-
-        net = self.net
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        samp, cells, ptr = self.active_flat(X)
-        self._X = np.clip(X, net.low, net.high) if net.clip else X
-        self._samp, self._ptr = samp, ptr
-        self._rows = net.memory.rows(cells, insert=True)
-        uniq, inv = np.unique(self._rows, return_inverse=True)
-        cnt = np.bincount(inv, minlength=uniq.size).astype(float)
-        self._uniq = uniq
-        self._scatter = sparse.csr_matrix(
-            (1.0 / cnt[inv], (inv, np.arange(inv.size))), shape=(uniq.size, inv.size)
-        )
-
-    def predict_training_set(self) -> NDArray[np.float64]:
-        """Output on the fixed training inputs (reuses their active sets; shape (n, k))."""
-        if self._X is None:
-            raise RuntimeError("call set_training_set(X) first")
-        return self._forward(self._X, self._samp, self.net.memory.data[self._rows], self._ptr)[1]
-
-    def epoch(self, Y: ArrayLike, lr: float) -> None:
-        """One vectorised epoch (``HCFCMAC.fit(..., epochs=1, batch_size=None)``) on the fixed set."""
-        if self._X is None:
-            raise RuntimeError("call set_training_set(X) first")
-        net = self.net
-        Y = np.asarray(Y, dtype=float)
-        L = net.layout
-        samp, rows, ptr = self._samp, self._rows, self._ptr
-        q, y, wm, ws, m, s = self._forward(self._X, samp, net.memory.data[rows], ptr)
-        E = Y - y
-        common = q * np.einsum("ck,ck->c", wm - y[samp], E[samp])
-        G = np.zeros((rows.size, net.row_width))
-        G[:, L["w_m"]] = -q[:, None] * E[samp]
-        G[:, L["w_sigma"]] = -(common / ws)[:, None]
-        if net.lr_rf > 0:
-            diff = self._X[samp] - m
-            G[:, L["centre"]] = -common[:, None] * 2 * diff / s**2
-            G[:, L["width"]] = -common[:, None] * 2 * diff**2 / s**3
-        lrv = net._lr_vector(float(lr))
-        data = net.memory.data
-        data[self._uniq] -= lrv * (self._scatter @ G)
-        net._clamp(self._uniq)
