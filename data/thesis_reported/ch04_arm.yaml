@@ -391,6 +391,7 @@
   source: §4.6.4, after eq 4.53
   kind: exact
   tolerance: 0.0
+  erratum: "§4.6.4, cycle time (inventory C2)"
   note: The prose's cycle time; eq 4.53's ω = 0.478π rad/s gives 2π/ω = 4.184 s (C2). Ours is the period of the implemented
     trajectory.
 - id: sec4.6.4.centre_Z
@@ -399,6 +400,7 @@
   source: §4.6.4, before eq 4.53
   kind: exact
   tolerance: 0.0
+  erratum: "§4.6.4 prose vs eq 4.53 (inventory C1)"
   note: The prose's circle centre (0.47, 0.56); eq 4.53 uses 0.23 (C1). Ours is the centre of the implemented trajectory
     (eq 4.53).
 - id: tab4.2.dh_matches_eq4.48
