@@ -61,7 +61,7 @@ test-unit: $(STAMP)
 	THESIS_QUICK=1 MPLBACKEND=Agg $(VENV)/bin/pytest -n $(JOBS) tests -p no:cacheprovider
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check $(wildcard thesis_lib tests tests_after_notebooks benchmarks scripts book)
+	$(VENV)/bin/ruff check $(wildcard conftest.py thesis_lib tests tests_after_notebooks benchmarks scripts book)
 
 figures: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m thesis_lib reproduce --all
