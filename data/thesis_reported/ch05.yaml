@@ -5,21 +5,6 @@
 # ±5 percentage points for success rates, ±10 % for episode counts, ±1 step for step counts.
 
 # ---------------------------------------------------------------- §5.3 grid world (Figs 5.4-5.6)
-- id: fig5.4.bfs_shortest_path
-  value: 13
-  unit: moves
-  source: Fig 5.4 (map) / inventory §4
-  kind: exact
-  tolerance: 0
-  note: Not printed in the thesis - the optimum that 'the optimal path' of §5.3.2 refers to, computed by BFS on the
-    transcribed map (inventory §4 gives 13 moves and 6 distinct shortest paths).
-- id: fig5.4.n_shortest_paths
-  value: 6
-  unit: paths
-  source: Fig 5.4 (map) / inventory §4
-  kind: exact
-  tolerance: 0
-  note: Number of distinct BFS shortest paths from I to G (inventory check, not printed in the thesis).
 - id: fig5.5.both_optimal
   value: "both the pseudo-stochastic and the pseudo-exhaustive policy achieve the optimal path"
   unit: ""
