@@ -131,3 +131,14 @@ def test_erratum_is_named_in_the_reason(registry: Path, tmp_path: Path) -> None:
     repro.record("tab9.1.a", 12)
     row = repro.compare().set_index("id").loc["tab9.1.a"]
     assert row["verdict"] == repro.DIFFERS and "erratum (Table 9.1)" in row["reason"]
+
+
+def test_readable_table_formats_values(registry: Path) -> None:
+    repro.record("tab9.1.a", 434)
+    repro.record("fig9.2.rate", 35.123456, spread=2.0, seeds=[0, 1])
+    repro.record("sec9.3.claim", True, detail="A won")
+    r = repro.readable(repro.compare())
+    assert r.loc["tab9.1.a", "ours"] == "434" and r.loc["tab9.1.a", "thesis"] == "434 cells"
+    assert r.loc["fig9.2.rate", "ours"] == "35.12 ± 2"
+    assert r.loc["sec9.3.claim", "ours"] == "holds"
+    assert r.loc["fig9.4.n", "ours"] == "" and r.loc["fig9.4.n", "verdict"] == repro.MISSING

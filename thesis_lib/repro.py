@@ -318,3 +318,30 @@ def verdict_counts(df: pd.DataFrame) -> pd.DataFrame:
     """Counts of rows per verdict (all verdicts listed, zeros included)."""
     counts = df["verdict"].value_counts()
     return pd.DataFrame({"verdict": list(VERDICTS), "rows": [int(counts.get(v, 0)) for v in VERDICTS]})
+
+
+def _short(value: Any, width: int) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    if isinstance(value, bool):
+        return "holds" if value else "does not hold"
+    if isinstance(value, (int, float)):
+        return f"{value:.4g}"
+    text = str(value)
+    return text if len(text) <= width else text[: width - 1] + "…"
+
+
+def readable(df: pd.DataFrame, width: int = 60) -> pd.DataFrame:
+    """A display copy of a :func:`compare` table: id as index, numbers to 4 significant digits, ours ± spread
+    in one column, long claims and reasons shortened to ``width`` characters."""
+    out = pd.DataFrame(index=pd.Index(df["id"], name="id"))
+    out["source"] = [_short(s, 28) for s in df["source"]]
+    out["thesis"] = [(_short(t, width) + (f" {u}" if u and not isinstance(t, str) else "")) for t, u in
+                     zip(df["thesis"], df["unit"])]
+    out["ours"] = [_short(o, width) + (f" ± {_short(s, 8)}" if s is not None and not (isinstance(s, float) and
+                                                                                     math.isnan(s)) else "")
+                   for o, s in zip(df["ours"], df["spread"])]
+    out["difference"] = [_short(d, 8) for d in df["difference"]]
+    out["verdict"] = df["verdict"].to_numpy()
+    out["reason"] = [_short(r, width) for r in df["reason"]]
+    return out
