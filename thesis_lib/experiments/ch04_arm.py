@@ -341,12 +341,19 @@ def hcf_runs(seeds=None) -> list[RunResult]:
 def _per_checkpoint(seeds, what: str, ylabel: str, title: str, fig_id: str):
     seeds = default_seeds() if seeds is None else list(seeds)
     runs = hcf_runs(seeds)
-    fig, axs = plotting.subplots(1, len(FIG_CYCLES), figsize=(12, 3.4), sharey=True)
+    # The norm error falls by orders of magnitude between checkpoints: a shared axis would flatten the
+    # later panels, so each norm-error panel gets its own y range (angles/velocities share one).
+    fig, axs = plotting.subplots(1, len(FIG_CYCLES), figsize=(12, 3.4), sharey=what != "norm")
     for ax, c in zip(axs, FIG_CYCLES):
         if what == "norm":
             for res in runs:
                 r = res.rollouts[c]
                 ax.plot(r.t, 1e3 * r.norm_error, lw=0.9, label=f"seed {res.seed}")
+            peak = max(1e3 * res.rollouts[c].norm_error.max() for res in runs)
+            ax.set_ylim(0, 1.15 * peak)
+            ax.axhline(peak, color="0.5", lw=0.6, ls=":")
+            ax.annotate(f"max {peak:.3g} mm", (0.98, 0.97), xycoords="axes fraction", ha="right", va="top",
+                        fontsize=7)
         else:
             r = runs[0].rollouts[c]
             data, t = (r.q, r.t) if what == "angles" else (r.qdot, r.t[1:])
