@@ -43,14 +43,16 @@ assets: $(ASSETS)/.done
 
 # Full-mode book. The cache guard wipes the execution cache when thesis_lib, data/ or the lock change
 # (the Jupyter cache keys only on code cells).
+# --all re-reads every page (unchanged notebooks come from the execution cache, so this is cheap) so that
+# the report pages, which are always re-executed, see the current results.
 book: $(STAMP) $(ASSETS)/.done
-	$(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint
-	env -u THESIS_QUICK $(VENV)/bin/jupyter-book build book --builder html -W -n --keep-going
+	env -u THESIS_QUICK $(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint --results build/results/full
+	env -u THESIS_QUICK $(VENV)/bin/jupyter-book build book --builder html --all -W -n --keep-going
 	@echo "Book: book/_build/html/index.html"
 
 book-quick: $(STAMP) $(ASSETS)/.done
-	THESIS_QUICK=1 $(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint
-	THESIS_QUICK=1 $(VENV)/bin/jupyter-book build book --builder html -W -n --keep-going
+	THESIS_QUICK=1 $(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint --results build/results/quick
+	THESIS_QUICK=1 $(VENV)/bin/jupyter-book build book --builder html --all -W -n --keep-going
 
 test: $(STAMP)
 	rm -rf build/results/quick

@@ -7,8 +7,7 @@ only_build_toc_files: true
 exclude_patterns: [_build, _offline_static, "**.ipynb_checkpoints", README.md]
 
 execute:
-  execute_notebooks: cache
-  cache: _build/.jupyter_cache
+  execute_notebooks: cache  # cache in book/_build/.jupyter_cache (myst-nb default); see Makefile
   timeout: 900
   allow_errors: false
   stderr_output: show

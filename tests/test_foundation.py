@@ -128,12 +128,24 @@ def test_cache_guard_wipes_cache_only_when_fingerprint_changes(tmp_path: Path) -
     (cache / "entry").write_text("x")
     assert cache_guard(cache, stamp, "aaa") is False and (cache / "entry").exists()
     assert cache_guard(cache, stamp, "bbb") is True and not cache.exists()
+    cache.mkdir()
+    assert cache_guard(cache, stamp, "bbb", results_dir=tmp_path / "results") is True  # results gone
+    cache.mkdir()
+    (tmp_path / "results").mkdir()
+    assert cache_guard(cache, stamp, "bbb", results_dir=tmp_path / "results") is False and cache.exists()
 
 
-def test_makefile_runs_cache_guard_before_build() -> None:
+def test_makefile_guards_the_cache_the_book_uses() -> None:
+    """The guard must wipe the folder myst-nb really caches in (book/_build/.jupyter_cache when
+    _config.yml sets no path; a relative path there would resolve against the caller's cwd), and the
+    build must re-read every page so that the always-executed report pages see current results."""
     mk = (ROOT / "Makefile").read_text()
     book_rule = mk.split("\nbook:", 1)[1].split("\n\n", 1)[0]
     assert book_rule.index("cache-guard") < book_rule.index("jupyter-book build")
+    assert "--all" in book_rule
+    assert re.search(r"^CACHE\s*:=\s*book/_build/\.jupyter_cache\s*$", mk, re.M)
+    cfg = yaml.safe_load((BOOK / "_config.yml").read_text())
+    assert not cfg["execute"].get("cache"), "set no execute.cache: myst-nb then uses book/_build/.jupyter_cache"
 
 
 def test_config_pick_and_seeds(monkeypatch: pytest.MonkeyPatch) -> None:

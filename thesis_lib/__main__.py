@@ -57,12 +57,19 @@ def _reproduce(ids: list[str], out: Path) -> int:
     return 1 if failures else 0
 
 
-def cache_guard(cache_dir: Path, stamp_file: Path, current: str | None = None) -> bool:
-    """Wipe ``cache_dir`` if the stored fingerprint differs from ``current``; return True if wiped."""
+def cache_guard(cache_dir: Path, stamp_file: Path, current: str | None = None,
+                results_dir: Path | None = None) -> bool:
+    """Wipe the notebook execution cache ``cache_dir`` when it can no longer be trusted; True if wiped.
+
+    It is wiped when the stored fingerprint (``stamp_file``) differs from ``current`` (library, data,
+    lock or mode changed), and when ``results_dir`` is given but missing: cached notebooks are not
+    re-executed, so they would not re-record the results the report pages read.
+    """
     current = config.fingerprint() if current is None else current
     previous = stamp_file.read_text().strip() if stamp_file.exists() else None
+    stale = previous != current or (results_dir is not None and not Path(results_dir).is_dir())
     wiped = False
-    if previous != current and cache_dir.exists():
+    if stale and cache_dir.exists():
         shutil.rmtree(cache_dir)
         wiped = True
     stamp_file.parent.mkdir(parents=True, exist_ok=True)
@@ -87,6 +94,7 @@ def main(argv: list[str] | None = None) -> int:
     cg = sub.add_parser("cache-guard", help="wipe the notebook execution cache if the fingerprint changed")
     cg.add_argument("cache_dir", type=Path)
     cg.add_argument("--stamp", type=Path, required=True)
+    cg.add_argument("--results", type=Path, help="results folder the cached notebooks wrote (wipe if missing)")
     args = parser.parse_args(argv)
 
     if args.cmd == "list":
@@ -116,8 +124,9 @@ def main(argv: list[str] | None = None) -> int:
         print(config.fingerprint())
         return 0
     if args.cmd == "cache-guard":
-        wiped = cache_guard(args.cache_dir, args.stamp)
-        print("fingerprint changed: execution cache wiped" if wiped else "fingerprint unchanged: cache kept")
+        wiped = cache_guard(args.cache_dir, args.stamp, results_dir=args.results)
+        print("execution cache wiped (fingerprint changed or results missing)" if wiped
+              else "execution cache kept (or absent)")
         return 0
     return 2  # pragma: no cover
 
