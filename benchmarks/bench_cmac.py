@@ -7,6 +7,9 @@
    on the same data, with the accuracy each reaches reported beside the speed. The ratio is printed.
 2. HCFCMAC clustering time (``cluster_1d``, heap with lazy invalidation) for 10^3 … 10^5 samples,
    against the O(M^2) brute-force rescan for the sizes where that is still affordable.
+3. One batch epoch of a 5-input HCFCMAC (the §4.6 arm setting: M̂ cells per input, neighbourhood 0.2,
+   15 outputs) with ``FixedSetTrainer`` against a per-sample reference that sums the single-sample
+   gradients (``HCFCMAC.gradients``) cell by cell in Python.
 
 Timings are wall-clock on a shared machine; compare the ratios, not the absolute numbers.
 """
@@ -19,7 +22,7 @@ import time
 
 import numpy as np
 
-from thesis_lib.cmac import AlbusCMAC, cluster_1d, rmse
+from thesis_lib.cmac import HCFCMAC, AlbusCMAC, cluster_1d, rmse
 
 # ------------------------------------------------------------------------------------------------
 # references
@@ -202,6 +205,37 @@ def bench_clustering(sizes, brute_max: int) -> None:
     print("target: 10^5 samples in <= 2 s")
 
 
+def bench_hcfcmac_epoch(n: int, m_hat: int, repeats: int = 3) -> None:
+    print(f"\n3) HCFCMAC batch epoch, 5 inputs, M̂ = {m_hat} ({m_hat ** 5} cells), 15 outputs, {n} samples")
+    rng = np.random.default_rng(0)
+    X = rng.uniform(-1, 1, (n, 5))
+    Y = np.concatenate([np.sin(X @ rng.normal(size=(5, 1)) + k) for k in range(15)], axis=1)
+    net = HCFCMAC.uniform(m_hat, -1.0, 1.0, dims=5, n_outputs=15, neighbourhood=0.2, memory="sparse")
+    trainer = net.trainer(X)
+    trainer.epoch(Y, 0.1)
+    t_fast = min(_timed(lambda: trainer.epoch(Y, 0.1)) for _ in range(repeats))
+
+    def reference() -> None:
+        sums: dict[int, np.ndarray] = {}
+        counts: dict[int, int] = {}
+        for x, y in zip(X, Y):
+            cells, g = net.gradients(x, y)
+            for c, gi in zip(cells.tolist(), g):
+                sums[c] = sums.get(c, 0) + gi
+                counts[c] = counts.get(c, 0) + 1
+
+    t_ref = _timed(reference)
+    active = trainer.samp.size / n
+    print(f"FixedSetTrainer.epoch: {t_fast * 1e3:8.1f} ms;  per-sample reference: {t_ref * 1e3:8.1f} ms;  "
+          f"ratio {t_ref / t_fast:6.1f}x  ({active:.1f} active cells per sample)")
+
+
+def _timed(f) -> float:
+    t0 = time.perf_counter()
+    f()
+    return time.perf_counter() - t0
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller sizes")
@@ -209,9 +243,11 @@ def main() -> None:
     if a.quick:
         bench_throughput(n=2000, epochs_loop=2, epochs_vec=20, repeats=1)
         bench_clustering([1000, 10_000], brute_max=1000)
+        bench_hcfcmac_epoch(n=200, m_hat=6, repeats=1)
     else:
         bench_throughput(n=20_000, epochs_loop=3, epochs_vec=30)
         bench_clustering([1000, 3000, 10_000, 30_000, 100_000], brute_max=3000)
+        bench_hcfcmac_epoch(n=400, m_hat=10)
 
 
 if __name__ == "__main__":
