@@ -26,6 +26,24 @@ def as_bounds(low, high, dims: int | None = None) -> tuple[np.ndarray, np.ndarra
     return lo, hi
 
 
+def per_dimension(name: str, value, low, high, dims: int | None = None
+                  ) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
+    """Input dimension, bounds and a per-dimension parameter (a scalar is repeated on every axis).
+
+    ``dims`` defaults to the longest of ``low``, ``high`` and ``value``; returns ``(dims, low, high, values)``.
+    """
+    vals = np.atleast_1d(np.asarray(value)).ravel()
+    if dims is None:
+        dims = max(np.size(low), np.size(high), vals.size)
+    dims = positive("dims", dims, integer=True)
+    lo, hi = as_bounds(low, high, dims)
+    if vals.size == 1:
+        vals = np.full(dims, vals[0])
+    if vals.size != dims:
+        raise ValueError(f"{name} must be a scalar or have length {dims}, got {vals.size}")
+    return dims, lo, hi, vals
+
+
 def positive(name: str, value, integer: bool = False, minimum: float = 0.0, strict: bool = True):
     """Check a positive (or >= minimum) finite number; return it as int/float."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):

@@ -134,15 +134,8 @@ class AlbusCMAC:
         seed: int = 0,
     ):
         self.n_layers = V.positive("n_layers", n_layers, integer=True)
-        qs = np.atleast_1d(np.asarray(quant_step, dtype=float)).ravel()
-        if dims is None:
-            dims = max(np.size(low), np.size(high), qs.size)
-        self.dims = V.positive("dims", dims, integer=True)
-        self.low, self.high = V.as_bounds(low, high, self.dims)
-        if qs.size == 1:
-            qs = np.full(self.dims, qs[0])
-        if qs.size != self.dims:
-            raise ValueError(f"quant_step must be a scalar or have length {self.dims}, got {qs.size}")
+        self.dims, self.low, self.high, qs = V.per_dimension(
+            "quant_step", np.asarray(quant_step, dtype=float), low, high, dims)
         for q in qs:
             V.positive("quant_step", float(q))
         self.quant_step = qs

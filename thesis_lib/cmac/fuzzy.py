@@ -62,15 +62,7 @@ class FuzzyCMAC:
 
     def __init__(self, n_mf, low=0.0, high=1.0, dims: int | None = None, n_outputs: int = 1,
                  width: float = 1.0, lr_rf: float = 0.0, clip: bool = False):
-        nm = np.atleast_1d(np.asarray(n_mf)).ravel()
-        if dims is None:
-            dims = max(np.size(low), np.size(high), nm.size)
-        self.dims = V.positive("dims", dims, integer=True)
-        self.low, self.high = V.as_bounds(low, high, self.dims)
-        if nm.size == 1:
-            nm = np.full(self.dims, nm[0])
-        if nm.size != self.dims:
-            raise ValueError(f"n_mf must be an int or have length {self.dims}")
+        self.dims, self.low, self.high, nm = V.per_dimension("n_mf", n_mf, low, high, dims)
         self.n_mf = [V.positive("n_mf", v, integer=True, minimum=2, strict=False) for v in nm.tolist()]
         self.n_outputs = V.positive("n_outputs", n_outputs, integer=True)
         self.width = V.positive("width", width)

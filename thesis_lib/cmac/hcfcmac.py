@@ -264,15 +264,7 @@ class HCFCMAC:
     def __init__(self, n_clusters, low=0.0, high=1.0, dims: int | None = None, n_outputs: int = 1,
                  phi: float = 0.5, neighbourhood: float = 0.2, width: float = 1.0, lr_rf: float = 0.0,
                  memory: str = "dense", clip: bool = False, init_bins: int | None = None):
-        nc = np.atleast_1d(np.asarray(n_clusters)).ravel()
-        if dims is None:
-            dims = max(np.size(low), np.size(high), nc.size)
-        self.dims = V.positive("dims", dims, integer=True)
-        self.low, self.high = V.as_bounds(low, high, self.dims)
-        if nc.size == 1:
-            nc = np.full(self.dims, nc[0])
-        if nc.size != self.dims:
-            raise ValueError(f"n_clusters must be an int or have length {self.dims}")
+        self.dims, self.low, self.high, nc = V.per_dimension("n_clusters", n_clusters, low, high, dims)
         self.n_clusters = [V.positive("n_clusters", v, integer=True, minimum=2, strict=False) for v in nc.tolist()]
         self.n_outputs = V.positive("n_outputs", n_outputs, integer=True)
         phi = V.positive("phi", phi, minimum=0.0, strict=False)
