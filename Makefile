@@ -56,11 +56,11 @@ book-quick: $(STAMP) $(ASSETS)/.done
 
 test: $(STAMP)
 	rm -rf build/results/quick
-	THESIS_QUICK=1 MPLBACKEND=Agg $(VENV)/bin/pytest -n $(JOBS) tests --nbmake book --nbmake-timeout=600 -p no:cacheprovider
+	THESIS_QUICK=1 THESIS_JOBS=1 MPLBACKEND=Agg $(VENV)/bin/pytest -n $(JOBS) tests --nbmake book --nbmake-timeout=600 -p no:cacheprovider
 	THESIS_QUICK=1 $(VENV)/bin/pytest -p no:cacheprovider -q tests_after_notebooks
 
 test-unit: $(STAMP)
-	THESIS_QUICK=1 MPLBACKEND=Agg $(VENV)/bin/pytest -n $(JOBS) tests -p no:cacheprovider
+	THESIS_QUICK=1 THESIS_JOBS=1 MPLBACKEND=Agg $(VENV)/bin/pytest -n $(JOBS) tests -p no:cacheprovider
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check $(wildcard conftest.py thesis_lib tests tests_after_notebooks benchmarks scripts book)

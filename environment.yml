@@ -15,6 +15,10 @@ dependencies:
   - gymnasium>=1.0
   - pyyaml>=6.0
   - tqdm>=4.66
+  - scikit-learn>=1.5
+  - joblib>=1.4
+  - mujoco>=3.2
+  - distributed>=2024.8
   - pytest>=8
   - hypothesis>=6.100
   - ruff>=0.6

@@ -20,7 +20,7 @@ from pathlib import Path
 from thesis_lib import config
 
 
-def _reproduce(ids: list[str], out: Path) -> int:
+def _reproduce(ids: list[str], out: Path, record: bool = True) -> int:
     import matplotlib.pyplot as plt
     import pandas as pd
     from matplotlib.figure import Figure
@@ -34,11 +34,12 @@ def _reproduce(ids: list[str], out: Path) -> int:
         exp = get(exp_id)
         t0 = time.perf_counter()
         try:
-            result = exp.run()
+            res = exp.run(record=record)
         except Exception as exc:  # report and continue with the others
             print(f"FAILED {exp_id}: {type(exc).__name__}: {exc}", file=sys.stderr)
             failures += 1
             continue
+        result = res.artifact
         written: list[Path] = []
         if isinstance(result, Figure):
             written = plotting.save(result, exp_id, out)
@@ -53,7 +54,8 @@ def _reproduce(ids: list[str], out: Path) -> int:
             failures += 1
             continue
         names = ", ".join(str(p.relative_to(out.parent) if out.parent in p.parents else p) for p in written)
-        print(f"{exp_id:8s} {time.perf_counter() - t0:6.1f} s  {exp.title}  -> {names}")
+        recorded = f"; {len(res.values)} registry values recorded" if record and res.values else ""
+        print(f"{exp_id:8s} {time.perf_counter() - t0:6.1f} s  {exp.title}  -> {names}{recorded}")
     return 1 if failures else 0
 
 
@@ -88,6 +90,8 @@ def main(argv: list[str] | None = None) -> int:
     grp.add_argument("--figure", metavar="N", help="thesis figure number, e.g. 4.7 or 5.5a")
     grp.add_argument("--table", metavar="N", help="thesis table number, e.g. 4.3")
     rep.add_argument("--out", type=Path, default=config.BUILD_DIR / "reproduced")
+    rep.add_argument("--record", action=argparse.BooleanOptionalAction, default=True,
+                     help="record the registry values each experiment computes (default: on)")
     cmp_ = sub.add_parser("compare", help="print the thesis-vs-reproduced table")
     cmp_.add_argument("--chapter", type=int)
     sub.add_parser("fingerprint", help="print the library/data/lock fingerprint")
@@ -111,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             ids = [("fig" + args.figure) if args.figure else ("tab" + args.table)]
         print(f"mode: {config.MODE}; writing to {args.out}")
-        return _reproduce(ids, args.out)
+        return _reproduce(ids, args.out, record=args.record)
     if args.cmd == "compare":
         import pandas as pd
 

@@ -11,9 +11,10 @@ import hashlib
 import os
 import subprocess
 from collections.abc import Iterable
+from dataclasses import fields, is_dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import TypeVar
+from typing import Generic, TypeVar
 
 T = TypeVar("T")
 
@@ -95,3 +96,62 @@ def banner() -> None:
     print(f"thesis_lib {__version__} | mode: {MODE} | commit: {git_commit()} | fingerprint: {fingerprint()}")
     if QUICK:
         print("Quick mode (THESIS_QUICK=1): reduced sizes and seeds; numbers are indicative only.")
+
+
+# --------------------------------------------------------------------------- scale settings and jobs
+
+S = TypeVar("S")
+
+
+class Scale(Generic[S]):
+    """One experiment module's settings, quick and full side by side.
+
+    ``SETTINGS = config.Scale(quick=Ch06Settings(seeds=2, …), full=Ch06Settings(seeds=20, …))``; the module
+    and its notebook read ``SETTINGS.current`` (the value for the running mode) and the book prints
+    :meth:`table` (both modes side by side), so a number is stated once. The two values must be instances
+    of the same frozen dataclass.
+    """
+
+    def __init__(self, *, quick: S, full: S) -> None:
+        if type(quick) is not type(full) or not is_dataclass(quick):
+            raise TypeError("Scale needs quick and full values of one dataclass type")
+        self.quick = quick
+        self.full = full
+
+    @property
+    def current(self) -> S:
+        return self.quick if QUICK else self.full
+
+    def table(self):  # -> pandas.DataFrame (imported lazily: config is the ground floor)
+        """Settings as a table: one row per field, columns ``quick`` and ``full`` (and which is in use)."""
+        import pandas as pd
+
+        rows = []
+        for f in fields(self.quick):  # type: ignore[arg-type]
+            q, v = getattr(self.quick, f.name), getattr(self.full, f.name)
+            rows.append({"setting": f.name, "quick": _fmt_setting(q), "full": _fmt_setting(v)})
+        df = pd.DataFrame(rows).set_index("setting")
+        df.columns = [c + (" (in use)" if c == MODE else "") for c in df.columns]
+        return df
+
+
+def _fmt_setting(v: object) -> str:
+    if isinstance(v, (list, tuple)):
+        return ", ".join(_fmt_setting(x) for x in v) if len(v) <= 8 else f"{len(v)} values"
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def n_jobs(jobs: int | None = None) -> int:
+    """Worker processes for seed ensembles: ``jobs`` if given, else ``THESIS_JOBS``, else all cores."""
+    if jobs is None:
+        raw = os.environ.get("THESIS_JOBS", "").strip()
+        if raw:
+            try:
+                jobs = int(raw)
+            except ValueError as exc:
+                raise ValueError(f"THESIS_JOBS must be a positive integer, got {raw!r}") from exc
+        else:
+            jobs = os.cpu_count() or 1
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise ValueError(f"jobs must be a positive integer, got {jobs!r}")
+    return jobs

@@ -3,6 +3,12 @@
 Each chapter module registers functions with :func:`register`; the CLI
 (``python -m thesis_lib reproduce``) and the notebooks call the same functions, so a figure in the book
 and a figure regenerated from the command line come from one code path.
+
+A registered function returns a :class:`Result`: the figure or table **and** the registry values it
+computed (:class:`Value`, one per ``data/thesis_reported`` row it judges). ``Experiment.run()`` records
+those values with :func:`thesis_lib.repro.record` (``record=False`` to skip), so the command line alone
+regenerates every verdict; notebooks call ``run`` too and only display ``result.artifact``.
+Functions that return a bare Figure/DataFrame are wrapped into a ``Result`` without values.
 """
 
 from __future__ import annotations
@@ -11,11 +17,50 @@ import importlib
 import pkgutil
 import re
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 # Thesis numbers ("fig4.7", "fig5.5a", "tab4.3") or companion extras not in the thesis ("fig2.x_timeline").
 _ID = re.compile(r"^(fig|tab)(\d+)\.(?:(\d+)([a-z]?)|x_([a-z0-9_]+))$")
+
+
+@dataclass(frozen=True)
+class Value:
+    """One registry value an experiment computed (arguments of :func:`thesis_lib.repro.record`)."""
+
+    id: str
+    value: Any
+    spread: float | None = None
+    seeds: tuple[int, ...] | None = None
+    detail: str = ""
+    verdict: str | None = None
+    reason: str = ""
+
+    def record(self) -> dict[str, Any]:
+        from thesis_lib import repro
+
+        return repro.record(self.id, self.value, spread=self.spread, seeds=self.seeds, detail=self.detail,
+                            verdict=self.verdict, reason=self.reason)
+
+
+@dataclass
+class Result:
+    """What a registered experiment returns: its artifact (Figure / DataFrame / animation) and its values."""
+
+    artifact: Any
+    values: list[Value] = field(default_factory=list)
+    extras: dict[str, Any] = field(default_factory=dict)  # anything the notebook displays besides the artifact
+
+    def record(self) -> Result:
+        for v in self.values:
+            v.record()
+        return self
+
+    def value(self, row_id: str) -> Value:
+        for v in self.values:
+            if v.id == row_id:
+                return v
+        raise KeyError(f"no value {row_id!r} in this result; has: {', '.join(v.id for v in self.values)}")
 
 
 @dataclass(frozen=True)
@@ -29,8 +74,13 @@ class Experiment:
     func: Callable[..., Any]
     module: str
 
-    def run(self, **kwargs: Any) -> Any:
-        return self.func(**kwargs)
+    def run(self, *, record: bool = True, **kwargs: Any) -> Result:
+        """Call the function; wrap a bare artifact into a :class:`Result`; record its values if ``record``."""
+        out = self.func(**kwargs)
+        res = out if isinstance(out, Result) else Result(out)
+        if record:
+            res.record()
+        return res
 
 
 _REGISTRY: dict[str, Experiment] = {}
@@ -75,6 +125,11 @@ def _sort_key(exp_id: str) -> tuple[int, str, int, str]:
     assert m
     number = int(m.group(3)) if m.group(3) else 10_000
     return (int(m.group(2)), m.group(1), number, m.group(4) or m.group(5) or "")
+
+
+def run(exp_id: str, *, record: bool = True, **kwargs: Any) -> Result:
+    """Run registered experiment ``exp_id`` (recording its registry values) and return its :class:`Result`."""
+    return get(exp_id).run(record=record, **kwargs)
 
 
 def get(exp_id: str) -> Experiment:
