@@ -1,0 +1,81 @@
+"""Physical parameters of the five-link planar biped (thesis symbols, Fig 6.2 and eqs 6.4–6.8)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields, replace
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+_DATA = Path(__file__).resolve().parents[3] / "data" / "biped_rabbit.yaml"
+
+
+@dataclass(frozen=True)
+class BipedParams:
+    """Masses (kg), lengths (m), COM offsets (m), inertias about the COMs (kg m²) and gravity (m/s²).
+
+    ``m0`` torso, ``m1`` thigh, ``m2`` shank; ``l1`` thigh, ``l2`` shank (``l0`` torso, for drawing);
+    ``r0`` torso COM above the hip, ``r1`` thigh COM below the hip, ``r2`` shank COM below the knee;
+    ``I0``, ``I1``, ``I2`` the link inertias about their COMs. Both legs are identical.
+    """
+
+    m0: float
+    m1: float
+    m2: float
+    l0: float
+    l1: float
+    l2: float
+    r0: float
+    r1: float
+    r2: float
+    I0: float
+    I1: float
+    I2: float
+    g: float = 9.81
+    source: str = ""
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            if f.name == "source":
+                if not isinstance(self.source, str):
+                    raise TypeError(f"source must be a string, got {type(self.source).__name__}")
+                continue
+            v = getattr(self, f.name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise TypeError(f"{f.name} must be a real number, got {type(v).__name__}")
+            if not math.isfinite(v):
+                raise ValueError(f"{f.name} must be finite, got {v!r}")
+            if f.name == "g":
+                if v < 0:
+                    raise ValueError(f"g must be >= 0, got {v!r}")
+            elif f.name in ("r0", "r1", "r2", "I0", "I1", "I2"):
+                if v < 0:
+                    raise ValueError(f"{f.name} must be >= 0, got {v!r}")
+            elif v <= 0:
+                raise ValueError(f"{f.name} must be > 0, got {v!r}")
+        if self.r1 > self.l1:
+            raise ValueError(f"r1 (thigh COM below the hip) must lie on the thigh: r1={self.r1} > l1={self.l1}")
+        if self.r2 > self.l2:
+            raise ValueError(f"r2 (shank COM below the knee) must lie on the shank: r2={self.r2} > l2={self.l2}")
+
+    @classmethod
+    def rabbit(cls) -> BipedParams:
+        """RABBIT's parameters (data/biped_rabbit.yaml, with its source)."""
+        raw = yaml.safe_load(_DATA.read_text(encoding="utf-8"))
+        return cls(**raw)
+
+    @property
+    def leg_length(self) -> float:
+        return self.l1 + self.l2
+
+    @property
+    def total_mass(self) -> float:
+        return self.m0 + 2 * self.m1 + 2 * self.m2
+
+    def with_(self, **changes: Any) -> BipedParams:
+        return replace(self, **changes)
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
