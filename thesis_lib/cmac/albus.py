@@ -35,7 +35,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 
-from . import _validate as V
+from thesis_lib import validation as V
+
 from .memory import CellMemory, HashedMemory, make_memory
 
 __all__ = ["AlbusCMAC", "CellGeometry", "cell_geometry", "memory_size"]

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _validate as V
+from thesis_lib import validation as V
 
 __all__ = ["FuzzyCMAC", "gaussian_log_activation", "softmax_masked"]
 

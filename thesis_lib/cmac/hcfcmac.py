@@ -53,7 +53,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _validate as V
+from thesis_lib import validation as V
+
 from .fuzzy import gaussian_log_activation
 from .memory import CellMemory, make_memory
 

@@ -1,4 +1,4 @@
-"""Input validation shared by the CMAC models (clear ValueError/TypeError messages)."""
+"""Input validation shared by every package (clear ValueError/TypeError messages naming the parameter)."""
 
 from __future__ import annotations
 
