@@ -50,7 +50,14 @@ QUAL_YES = "qualitatively reproduced"
 QUAL_NO = "not reproduced"
 MISSING = "not reproducible: missing information"
 PENDING = "pending"
-VERDICTS = (REPRODUCED, CLOSE, DIFFERS, QUAL_YES, QUAL_NO, MISSING, PENDING)
+#: the claim holds because of how the model or experiment is built (it could not fail): not a reproduction
+BY_CONSTRUCTION = "holds by construction"
+#: an exact row that only restates a definition (kept as a test, counted apart from reproductions)
+DEFINITION = "definition check"
+#: the spread is too large for the seeds run to decide the claim (say how many seeds would)
+INCONCLUSIVE = "inconclusive"
+VERDICTS = (REPRODUCED, CLOSE, DIFFERS, QUAL_YES, QUAL_NO, INCONCLUSIVE, BY_CONSTRUCTION, DEFINITION, MISSING,
+            PENDING)
 
 _REPORTED_DIR = config.DATA_DIR / "thesis_reported"
 
@@ -210,7 +217,7 @@ def record(
         raise ValueError(f"verdict must be one of {VERDICTS}, got {verdict!r}")
     if value is None and verdict is None:
         raise ValueError(f"{row_id}: value None needs an explicit verdict and reason")
-    if verdict in (MISSING, PENDING) and not reason:
+    if verdict in (MISSING, PENDING, BY_CONSTRUCTION, DEFINITION, INCONCLUSIVE) and not reason:
         raise ValueError(f"{row_id}: verdict {verdict!r} needs a reason")
     if value is not None:
         if ref.kind == "qualitative":
