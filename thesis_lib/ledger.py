@@ -1,0 +1,334 @@
+"""The equation ledger: one row per numbered equation of the thesis, with a verdict and its evidence.
+
+Files: ``data/equations/chNN.yaml`` (one YAML list per chapter; missing chapters are skipped, so
+``ch06.yaml`` is picked up as soon as it exists). A row::
+
+    - eq: "4.21"                      # "3.1", "4.25b", or "§5.7.2" for an unnumbered rule
+      printed: "Δw^σ_j = L_r E_r (α_j w^m_j Σαw^σ − α_j Σαw^σw^m)/(Σαw^σ)"
+      verdict: "erratum: corrected"   # one of VERDICTS
+      correction: "denominator (Σαw^σ)^2"          # required for 'erratum: corrected'
+      reason: null                    # required for 'not checkable' and 'absent'
+      evidence:                       # pytest node ids or notebook anchors that really check it
+        - tests/test_equations_ch03_05.py::test_eq4_20_4_25_hcfcmac_gradients_equal_sympy
+        - book/ch04_fuzzy_cmac_hcfcmac.ipynb#re-deriving-the-learning-rules-4-20-4-25
+      implemented_in: thesis_lib.cmac.HCFCMAC.gradients   # dotted path that must import, or null
+      erratum: "eq 4.21"              # the `where` of a data/errata/*.yaml entry, or null
+
+Rules (enforced by :func:`validate_rows`; links by the ``check_*`` functions and
+``tests/test_equation_ledger.py``):
+
+* ``re-derived: correct`` and ``erratum: corrected`` need at least one evidence item;
+* ``erratum: corrected`` also needs a ``correction`` and an ``erratum`` link;
+* ``not checkable`` and ``absent`` need a ``reason``; ``definition`` may have no evidence;
+* evidence items are ``tests/test_*.py::test_*`` node ids (without parameters) or
+  ``book/<notebook>.ipynb#<anchor>`` where the anchor is a MyST label ``(name)=``, a figure ``name`` in
+  the cell metadata, or the HTML id of a heading (docutils ``make_id``, see :func:`heading_id`).
+
+This module only reads data (ground floor: ``config`` and the standard library plus PyYAML).
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import re
+import unicodedata
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import yaml
+
+from thesis_lib import config
+
+__all__ = [
+    "VERDICTS",
+    "LedgerError",
+    "Row",
+    "load",
+    "validate_rows",
+    "files",
+    "errata_wheres",
+    "heading_id",
+    "notebook_anchors",
+    "check_erratum_links",
+    "check_implemented",
+    "check_notebook_refs",
+    "evidence_tests",
+    "to_frame",
+    "counts",
+]
+
+VERDICTS: tuple[str, ...] = ("re-derived: correct", "erratum: corrected", "not checkable", "definition", "absent")
+FIELDS: tuple[str, ...] = ("eq", "printed", "verdict", "correction", "reason", "evidence", "implemented_in",
+                           "erratum")
+REQUIRED: tuple[str, ...] = ("eq", "printed", "verdict", "evidence")
+
+EQ_RE = re.compile(r"^(?:(\d+)\.\d+[a-z]?|§(\d+)(?:\.\d+)+)$")
+TEST_RE = re.compile(r"^tests/(test_[A-Za-z0-9_]+)\.py::(test_[A-Za-z0-9_]+)$")
+NB_RE = re.compile(r"^book/([A-Za-z0-9_]+)\.ipynb#([A-Za-z0-9_.:-]+)$")
+DOTTED_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)+$")
+
+
+class LedgerError(ValueError):
+    """A ledger file or row breaks the schema; the message names the file, the equation and the field."""
+
+
+@dataclass(frozen=True)
+class Row:
+    """One validated ledger row (see the module docstring for the fields)."""
+
+    chapter: int
+    eq: str
+    printed: str
+    verdict: str
+    evidence: tuple[str, ...] = field(default_factory=tuple)
+    correction: str | None = None
+    reason: str | None = None
+    implemented_in: str | None = None
+    erratum: str | None = None
+
+    def as_dict(self) -> dict:
+        d = asdict(self)
+        d["evidence"] = list(self.evidence)
+        return d
+
+
+# ----------------------------------------------------------------------------------------------- loading
+def files(directory: Path | None = None) -> list[Path]:
+    """The ledger files present, in chapter order (``chNN.yaml``; absent chapters are simply missing)."""
+    d = Path(directory) if directory is not None else config.DATA_DIR / "equations"
+    if not d.is_dir():
+        return []
+    return sorted((p for p in d.glob("ch*.yaml") if re.fullmatch(r"ch\d\d", p.stem)), key=lambda p: p.stem)
+
+
+def _opt_str(entry: dict, key: str, where: str) -> str | None:
+    v = entry.get(key)
+    if v is None:
+        return None
+    if not isinstance(v, str) or not v.strip():
+        raise LedgerError(f"{where}: field '{key}' must be a non-empty string or null, got {v!r}")
+    return v.strip()
+
+
+def validate_rows(entries, chapter: int, source: str = "<rows>") -> list[Row]:
+    """Check a list of row mappings for one chapter and return them as :class:`Row` objects.
+
+    Raises :class:`LedgerError` (a ``ValueError``) naming ``source``, the equation and the field.
+    """
+    if not isinstance(chapter, int) or chapter < 1:
+        raise LedgerError(f"{source}: chapter must be a positive int, got {chapter!r}")
+    if not isinstance(entries, list) or not entries:
+        raise LedgerError(f"{source}: expected a non-empty YAML list of rows, got {type(entries).__name__}")
+    rows: list[Row] = []
+    seen: set[str] = set()
+    for i, e in enumerate(entries):
+        where = f"{source} row {i + 1}"
+        if not isinstance(e, dict):
+            raise LedgerError(f"{where}: a row must be a mapping, got {type(e).__name__}")
+        eq = e.get("eq")
+        if isinstance(eq, (int, float)) and not isinstance(eq, bool):
+            raise LedgerError(f"{where}: eq must be quoted (\"4.10\", not {eq!r}: YAML reads 4.10 as 4.1)")
+        if not isinstance(eq, str) or not EQ_RE.match(eq):
+            raise LedgerError(f"{where}: eq must look like \"4.21\", \"4.25b\" or \"§5.7.2\", got {eq!r}")
+        where = f"{source} eq {eq}"
+        m = EQ_RE.match(eq)
+        if int(m.group(1) or m.group(2)) != chapter:
+            raise LedgerError(f"{where}: equation belongs to another chapter than {chapter}")
+        if eq in seen:
+            raise LedgerError(f"{where}: duplicate row")
+        seen.add(eq)
+        unknown = set(e) - set(FIELDS)
+        if unknown:
+            raise LedgerError(f"{where}: unknown field(s) {sorted(unknown)}; allowed: {list(FIELDS)}")
+        missing = [k for k in REQUIRED if k not in e]
+        if missing:
+            raise LedgerError(f"{where}: missing field(s) {missing}")
+        printed = _opt_str(e, "printed", where)
+        if printed is None:
+            raise LedgerError(f"{where}: 'printed' must be a non-empty string")
+        verdict = e["verdict"]
+        if verdict not in VERDICTS:
+            raise LedgerError(f"{where}: verdict must be one of {list(VERDICTS)}, got {verdict!r}")
+        ev = e["evidence"]
+        if ev is None:
+            ev = []
+        if not isinstance(ev, list) or not all(isinstance(x, str) for x in ev):
+            raise LedgerError(f"{where}: evidence must be a list of strings, got {ev!r}")
+        for x in ev:
+            if not (TEST_RE.match(x) or NB_RE.match(x)):
+                raise LedgerError(f"{where}: evidence item {x!r} is neither 'tests/test_x.py::test_y' nor "
+                                  "'book/<notebook>.ipynb#<anchor>'")
+        if len(set(ev)) != len(ev):
+            raise LedgerError(f"{where}: evidence lists an item twice")
+        correction = _opt_str(e, "correction", where)
+        reason = _opt_str(e, "reason", where)
+        impl = _opt_str(e, "implemented_in", where)
+        if impl is not None and not DOTTED_RE.match(impl):
+            raise LedgerError(f"{where}: implemented_in must be a dotted path like 'thesis_lib.cmac.tae', got {impl!r}")
+        erratum = _opt_str(e, "erratum", where)
+        if verdict in ("re-derived: correct", "erratum: corrected") and not ev:
+            raise LedgerError(f"{where}: verdict {verdict!r} needs at least one evidence item (a test or notebook)")
+        if verdict == "erratum: corrected":
+            if correction is None:
+                raise LedgerError(f"{where}: verdict 'erratum: corrected' needs a 'correction'")
+            if erratum is None:
+                raise LedgerError(f"{where}: verdict 'erratum: corrected' needs an 'erratum' link (an errata `where`)")
+        if verdict in ("not checkable", "absent") and reason is None:
+            raise LedgerError(f"{where}: verdict {verdict!r} needs a 'reason'")
+        rows.append(Row(chapter=chapter, eq=eq, printed=printed, verdict=verdict, evidence=tuple(ev),
+                        correction=correction, reason=reason, implemented_in=impl, erratum=erratum))
+    return rows
+
+
+def load(chapter: int | None = None, directory: Path | None = None) -> list[Row]:
+    """All validated rows (of one chapter if given) from the ledger files that exist."""
+    out: list[Row] = []
+    for p in files(directory):
+        ch = int(p.stem[2:])
+        if chapter is not None and ch != chapter:
+            continue
+        try:
+            entries = yaml.safe_load(p.read_text(encoding="utf-8"))
+        except yaml.YAMLError as exc:
+            raise LedgerError(f"{p.name}: not valid YAML: {exc}") from exc
+        out.extend(validate_rows(entries, ch, source=p.name))
+    return out
+
+
+# ----------------------------------------------------------------------------------------------- links
+def errata_wheres(directory: Path | None = None) -> set[str]:
+    """The ``where`` strings of every entry in ``data/errata/*.yaml``."""
+    d = Path(directory) if directory is not None else config.DATA_DIR / "errata"
+    out: set[str] = set()
+    for p in sorted(d.glob("*.yaml")):
+        for e in yaml.safe_load(p.read_text(encoding="utf-8")) or []:
+            if isinstance(e, dict) and isinstance(e.get("where"), str):
+                out.add(e["where"])
+    return out
+
+
+def heading_id(text: str) -> str:
+    """The HTML id Sphinx gives a section heading (same algorithm as ``docutils.nodes.make_id``):
+    lower-case, accents stripped, every run of other characters replaced by '-', leading digits and
+    hyphens removed. ``heading_id("Re-deriving the rules 4.20–4.25") == "re-deriving-the-rules-4-20-4-25"``."""
+    s = text.lower()
+    s = s.translate({0x00DF: "sz", 0x00E6: "ae", 0x0153: "oe", 0x00F8: "o", 0x0111: "d", 0x0142: "l"})
+    s = unicodedata.normalize("NFKD", s).encode("ascii", "ignore").decode("ascii")
+    s = re.sub(r"[^a-z0-9]+", "-", " ".join(s.split()))
+    return re.sub(r"^[-0-9]+|-+$", "", s)
+
+
+def notebook_anchors(path: Path) -> set[str]:
+    """Anchors a ledger row may point at in a notebook: MyST labels, figure names, heading ids."""
+    nb = json.loads(Path(path).read_text(encoding="utf-8"))
+    out: set[str] = set()
+    for cell in nb.get("cells", []):
+        src = "".join(cell.get("source", []))
+        fig = (cell.get("metadata", {}).get("mystnb", {}) or {}).get("figure", {}) or {}
+        if isinstance(fig.get("name"), str):
+            out.add(fig["name"])
+        if cell.get("cell_type") != "markdown":
+            continue
+        in_fence = False
+        for line in src.splitlines():
+            if line.lstrip().startswith(("```", "~~~")):
+                in_fence = not in_fence
+            if in_fence:
+                continue
+            m = re.match(r"^\((?P<label>[^()\s]+)\)=\s*$", line)
+            if m:
+                out.add(m.group("label"))
+            m = re.match(r"^#{1,6}\s+(?P<title>.+?)\s*#*\s*$", line)
+            if m:
+                out.add(heading_id(m.group("title")))
+    out.discard("")
+    return out
+
+
+def check_erratum_links(rows: list[Row], wheres: set[str] | None = None) -> list[str]:
+    """Problems: rows whose ``erratum`` is not the ``where`` of an errata entry."""
+    wheres = errata_wheres() if wheres is None else wheres
+    return [f"eq {r.eq}: erratum {r.erratum!r} matches no errata entry's `where`" for r in rows
+            if r.erratum is not None and r.erratum not in wheres]
+
+
+def _resolve(dotted: str):
+    parts = dotted.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:cut]))
+        except ImportError:
+            continue
+        for attr in parts[cut:]:
+            obj = getattr(obj, attr)
+        return obj
+    raise ImportError(f"no importable module prefix in {dotted!r}")
+
+
+def check_implemented(rows: list[Row]) -> list[str]:
+    """Problems: ``implemented_in`` paths that do not import (module prefix + attributes)."""
+    out = []
+    for r in rows:
+        if r.implemented_in is None:
+            continue
+        try:
+            _resolve(r.implemented_in)
+        except (ImportError, AttributeError) as exc:
+            out.append(f"eq {r.eq}: implemented_in {r.implemented_in!r} does not import ({exc})")
+    return out
+
+
+def check_notebook_refs(rows: list[Row], book_dir: Path | None = None) -> list[str]:
+    """Problems: notebook evidence whose file or anchor does not exist."""
+    book = Path(book_dir) if book_dir is not None else config.ROOT / "book"
+    cache: dict[str, set[str] | None] = {}
+    out = []
+    for r in rows:
+        for ev in r.evidence:
+            m = NB_RE.match(ev)
+            if not m:
+                continue
+            name, anchor = m.groups()
+            if name not in cache:
+                p = book / f"{name}.ipynb"
+                cache[name] = notebook_anchors(p) if p.is_file() else None
+            if cache[name] is None:
+                out.append(f"eq {r.eq}: notebook book/{name}.ipynb does not exist")
+            elif anchor not in cache[name]:
+                out.append(f"eq {r.eq}: book/{name}.ipynb has no label, figure or heading '{anchor}'")
+    return out
+
+
+def evidence_tests(rows: list[Row]) -> dict[str, list[str]]:
+    """Test evidence by file: ``{"tests/test_x.py": ["tests/test_x.py::test_y", ...]}``."""
+    out: dict[str, list[str]] = {}
+    for r in rows:
+        for ev in r.evidence:
+            if TEST_RE.match(ev):
+                out.setdefault(ev.split("::")[0], []).append(ev)
+    return out
+
+
+
+# ----------------------------------------------------------------------------------------------- tables
+def to_frame(rows: list[Row]):
+    """The rows as a pandas DataFrame (evidence as a list)."""
+    import pandas as pd
+
+    cols = ["chapter", "eq", "printed", "verdict", "correction", "reason", "evidence", "implemented_in", "erratum"]
+    return pd.DataFrame([r.as_dict() for r in rows], columns=cols)
+
+
+def counts(rows: list[Row]):
+    """Rows per chapter and verdict (all verdicts as columns, a total column and row)."""
+    import pandas as pd
+
+    df = to_frame(rows)
+    if df.empty:
+        return pd.DataFrame(columns=[*VERDICTS, "total"])
+    tab = pd.crosstab(df["chapter"], df["verdict"]).reindex(columns=list(VERDICTS), fill_value=0)
+    tab["total"] = tab.sum(axis=1)
+    tab.loc["all"] = tab.sum(axis=0)
+    tab.index = [f"Chapter {i}" if i != "all" else "all" for i in tab.index]
+    return tab
