@@ -31,6 +31,7 @@ from thesis_lib.cmac import (
 from thesis_lib.rl import FuzzyQLearner, RuleBase, TriangularPartition, boltzmann_probs
 from thesis_lib.rl.qlearning import q_update
 from thesis_lib.robots.arm import THESIS_LINK_LENGTHS, PlanarArm, resolved_rate_step
+from thesis_lib.robots.arm_control import cost_gradient
 
 finite = st.floats(-5, 5, allow_nan=False, allow_infinity=False)
 
@@ -336,6 +337,48 @@ def test_eq4_48_4_50_4_52_jacobian_equals_sympy_derivative():
         assert np.allclose(arm.fk(q), np.array(fk(q), dtype=float).ravel(), atol=1e-12)
 
 
+def test_eq4_46_gradient_equals_sympy():
+    """Eq 4.46 with the variable read as Δθ: SymPy's gradient of U = α/2‖X_t − f(θ + Δθ)‖² + β/2‖Δθ‖²
+    equals cost_gradient (−α Jᵀe + βΔθ)."""
+    q = sp.symbols("q1:6", real=True)
+    d = sp.symbols("d1:6", real=True)
+    ls = [sp.Float(v) for v in THESIS_LINK_LENGTHS]
+    phi = [sum(q[i] + d[i] for i in range(k + 1)) for k in range(5)]
+    X = sum(ls[i] * sp.sin(phi[i]) for i in range(5))
+    Z = sum(ls[i] * sp.cos(phi[i]) for i in range(5))
+    a, b, xt, zt = sp.Float(1.3), sp.Float(0.2), sp.Float(0.6), sp.Float(0.5)
+    U = a / 2 * ((xt - X) ** 2 + (zt - Z) ** 2) + b / 2 * sum(v**2 for v in d)
+    grad = sp.lambdify([q, d], [sp.diff(U, v) for v in d], "numpy")
+    arm = PlanarArm(THESIS_LINK_LENGTHS)
+    rng = np.random.default_rng(8)
+    for _ in range(5):
+        q0, dq = rng.uniform(-1, 1, 5), 0.05 * rng.normal(size=5)
+        g, _, _ = cost_gradient(arm, q0, dq, np.array([0.6, 0.5]), 1.3, 0.2)
+        assert np.allclose(g, np.array(grad(q0, dq), dtype=float), atol=1e-12)
+
+
+@pytest.mark.parametrize("factor", [0.2, 0.9, 1.1])
+def test_sec4_1_one_wm_step_scales_the_error_by_one_minus_lr_sum_q2(factor):
+    """The learning-rate bound of the errata (§4.1, C21): a w^m gradient step at x (HCFCMAC.gradients)
+    leaves the error E_r (1 − L_r Σ q_j²) there, so it contracts iff 0 < L_r < 2/Σ q_j²."""
+    rng = np.random.default_rng(9)
+    net = HCFCMAC.uniform(7, 0.0, 1.0, neighbourhood=0.5)
+    L = net.layout
+    net.memory.data[:, L["w_m"]] = rng.normal(size=(7, 1))
+    net.memory.data[:, L["w_sigma"]] = rng.uniform(0.5, 2.0, (7, 1))
+    x, yd = np.array([[0.61]]), 1.2
+    _, q = net.activation_weights(x)
+    s2 = float(np.sum(q**2))
+    lr = factor * 2 / s2
+    e0 = yd - net.predict(x)[0]
+    ids, G = net.gradients(x, np.array([yd]))
+    rows = net.memory.rows(ids)
+    net.memory.data[rows, L["w_m"].start] -= lr * G[:, L["w_m"].start]
+    e1 = yd - net.predict(x)[0]
+    assert e1 == pytest.approx(e0 * (1 - lr * s2), rel=1e-9)
+    assert (abs(e1) < abs(e0)) == (factor < 1)
+
+
 # =============================================================================================== chapter 5
 @settings(max_examples=40, deadline=None)
 @given(st.lists(st.floats(-50, 50), min_size=2, max_size=6), st.floats(0.05, 20.0))
@@ -375,16 +418,23 @@ def test_eq5_6_5_8_rule_strength_global_action_and_q_by_hand():
     assert ch.q == pytest.approx(Q_hand, abs=1e-12)
 
 
-def test_eq5_9_5_10_td_error_and_update_by_hand():
+PAIRS = np.array([[L, T] for L in (0.1, 0.3, 0.5) for T in (0.5, 1.0)])  # (L_S, T_S) action pairs
+
+
+@pytest.mark.parametrize("actions", [np.linspace(0.1, 0.5, 4), PAIRS], ids=["step-lengths", "eq5.16-pairs"])
+def test_eq5_9_5_10_td_error_and_update_by_hand(actions):
     """Eq 5.9 ΔQ = β[r + γ V(s') - Q(s, A)] with V(s') = Σ_i α_i(s') max_j q[i, j] and eq 5.10
-    Δq[i, j_i] = ΔQ α_i(s), recomputed by hand (and V = 0 at a terminal state)."""
+    Δq[i, j_i] = ΔQ α_i(s), recomputed by hand (and V = 0 at a terminal state); the same rule for
+    (L_S, T_S) action pairs is eq 5.16, whose global action is the α-weighted pair."""
     c1, c2 = np.linspace(0.0, 2.0, 4), np.linspace(0.0, 0.3, 3)
     rb = RuleBase([TriangularPartition(c1), TriangularPartition(c2)])
-    fql = FuzzyQLearner(rb, np.linspace(0.1, 0.5, 4), gamma=0.8, beta=0.1, seed=1)
+    fql = FuzzyQLearner(rb, actions, gamma=0.8, beta=0.1, seed=1)
     rng = np.random.default_rng(4)
     fql.q[:] = rng.normal(size=fql.q.shape)
     s, s2, r = np.array([1.1, 0.05]), np.array([0.6, 0.17]), 0.7
     ch = fql.select(s, explore=True)
+    acts = actions.reshape(len(actions), -1)
+    assert np.allclose(ch.action, sum(ch.alpha[i] * acts[ch.local[i]] for i in range(rb.n_rules)), atol=1e-12)
     a2 = np.array([m1 * m2 for m1 in _tri(s2[0], c1) for m2 in _tri(s2[1], c2)])
     V = float(a2 @ fql.q.max(axis=1))
     Qsa = sum(ch.alpha[i] * fql.q[i, ch.local[i]] for i in range(rb.n_rules))

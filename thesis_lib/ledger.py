@@ -10,7 +10,7 @@ Files: ``data/equations/chNN.yaml`` (one YAML list per chapter; missing chapters
       reason: null                    # required for 'not checkable' and 'absent'
       evidence:                       # pytest node ids or notebook anchors that really check it
         - tests/test_equations_ch03_05.py::test_eq4_20_4_25_hcfcmac_gradients_equal_sympy
-        - book/ch04_fuzzy_cmac_hcfcmac.ipynb#re-deriving-the-learning-rules-4-20-4-25
+        - book/ch04_fuzzy_cmac_hcfcmac.ipynb#re-deriving-the-learning-rules-4-204-25
       implemented_in: thesis_lib.cmac.HCFCMAC.gradients   # dotted path that must import, or null
       erratum: "eq 4.21"              # the `where` of a data/errata/*.yaml entry, or null
 
@@ -209,14 +209,20 @@ def errata_wheres(directory: Path | None = None) -> set[str]:
 
 
 def heading_id(text: str) -> str:
-    """The HTML id Sphinx gives a section heading (same algorithm as ``docutils.nodes.make_id``):
-    lower-case, accents stripped, every run of other characters replaced by '-', leading digits and
-    hyphens removed. ``heading_id("Re-deriving the rules 4.20–4.25") == "re-deriving-the-rules-4-20-4-25"``."""
-    s = text.lower()
-    s = s.translate({0x00DF: "sz", 0x00E6: "ae", 0x0153: "oe", 0x00F8: "o", 0x0111: "d", 0x0142: "l"})
-    s = unicodedata.normalize("NFKD", s).encode("ascii", "ignore").decode("ascii")
-    s = re.sub(r"[^a-z0-9]+", "-", " ".join(s.split()))
-    return re.sub(r"^[-0-9]+|-+$", "", s)
+    """The HTML id Sphinx gives a section heading: ``docutils.nodes.make_id`` (lower-case, accents
+    stripped, other characters such as '.' or '–' dropped or turned into '-', leading digits removed).
+    ``heading_id("Re-deriving the rules 4.20–4.25") == "re-deriving-the-rules-4-204-25"``. A copy of the
+    algorithm is used when docutils is not installed."""
+    try:
+        from docutils.nodes import make_id
+    except ImportError:  # pragma: no cover - docutils ships with the book dependencies
+        s = text.lower()
+        s = s.translate({0x00DF: "sz", 0x00E6: "ae", 0x0153: "oe", 0x00F8: "o", 0x0111: "d", 0x0127: "h",
+                         0x0131: "i", 0x0142: "l"})
+        s = unicodedata.normalize("NFKD", s).encode("ascii", "ignore").decode("ascii")
+        s = re.sub(r"[^a-z0-9]+", "-", " ".join(s.split()))
+        return re.sub(r"^[-0-9]+|-+$", "", s)
+    return make_id(text)
 
 
 def notebook_anchors(path: Path) -> set[str]:
