@@ -5,7 +5,7 @@
     world (the fixed point of Q-learning with β = 1), not an update that converges for stochastic transitions
   choice: shown as a fixed point - repeated application on a tiny deterministic chain converges to a table that satisfies
     3.4 exactly; the learning-rate form is eq 5.2
-  checked_in: ch03_q_lambda.ipynb
+  checked_in: "ch03_q_lambda.ipynb; tests/test_equations_ch03_05.py::test_eq3_4_is_the_fixed_point_of_q_learning_with_beta_one"
 - where: §3.3, learning rate
   printed: 'a learning rate "between 0 and 1" means the Q-values "are not updated"'
   problem: a learning rate of 0 means no update; values in (0, 1] do update (1 replaces the old value)

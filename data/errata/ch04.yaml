@@ -30,13 +30,14 @@
   printed: "Δw^σ_j = L_r E_r (α_j w^m_j Σαw^σ - α_j Σαw^σ w^m)/(Σαw^σ)"
   problem: the quotient rule gives the denominator (Σαw^σ)^2; the printed form has the wrong units
   choice: implemented the derived rule; SymPy and finite-difference checks in the notebook and tests
-  checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
+  checked_in: "ch04_fuzzy_cmac_hcfcmac.ipynb; tests/test_equations_ch03_05.py::test_eq4_20_4_25_hcfcmac_gradients_equal_sympy;
+    tests/test_cmac_hcfcmac.py::test_hcfcmac_gradients_equal_finite_differences"
 - where: eq 4.25 (Δm_ij)
   printed: "∂y/∂α_j = (w^σ w^m Σαw^σ - w^σ Σαw^σw^m)/(Σαw^σ)"
   problem: missing square in the denominator (the unnumbered Δσ_ij rule that follows has it); the Δσ_ij rule has no
     equation number
   choice: implemented the derived rule with (Σαw^σ)^2; the Δσ rule is called 4.25b
-  checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
+  checked_in: "ch04_fuzzy_cmac_hcfcmac.ipynb; tests/test_equations_ch03_05.py::test_eq4_20_4_25_hcfcmac_gradients_equal_sympy"
 - where: eq 4.22
   printed: "E_r = y^d - y, introduced as the learning rate"
   problem: E_r is the output error, not a learning rate (C22)
@@ -86,4 +87,4 @@
   printed: "learning ... always converges ... within a theoretical range"
   problem: neither the range nor a proof is given
   choice: derived a per-sample bound for the w^m rule (0 < L_r < 2/Σq_j^2) and swept the learning rates
-  checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
+  checked_in: "ch04_fuzzy_cmac_hcfcmac.ipynb; tests/test_equations_ch03_05.py::test_sec4_1_one_wm_step_scales_the_error_by_one_minus_lr_sum_q2"

@@ -3,7 +3,8 @@
   printed: "θ̇ = J⁺(θ)Ẋ + (1_J^+ J) q̇_a"
   problem: the null-space projector is garbled; (1_J^+ J) is not a projector onto the null space of J
   choice: "θ̇ = J⁺Ẋ + (I − J⁺J) q̇_a with q̇_a = k_n (θ_home − θ); tested: the term does not move the end effector to first order"
-  checked_in: ch04_arm_control.ipynb
+  checked_in: "ch04_arm_control.ipynb; tests/test_arm.py::test_null_space_term_does_not_move_end_effector_to_first_order;
+    tests/test_equations_ch03_05.py::test_eq4_44_null_space_projector"
 - where: eq 4.43
   printed: "θ̇ = J⁻¹(θ)Ẋ"
   problem: J is 2 × 5, so it has no inverse
@@ -18,12 +19,13 @@
   printed: "∂U/∂Δė = −α eᵀJ + β Δėᵀ ; Δė_{k+1=} Δė_k − ∂U/∂Δė"
   problem: the variable is written Δė but must be the joint increment Δθ (the gradient is that of U = α/2‖e‖² + β/2‖Δθ‖²); the step has no step size, and a unit step diverges when α σ_max(J)² + β > 2; α, β and the number of iterations are not given
   choice: "variable Δθ (SymPy check of the gradient); α = 1, β = 1e-6; 'gradient' variant with step 1/(α‖J‖² + β) as printed, default 'newton' variant Δθ ← Δθ − (αJᵀJ + βI)⁻¹∇U (same fixed point, 3 iterations)"
-  checked_in: ch04_arm_control.ipynb
+  checked_in: "ch04_arm_control.ipynb; tests/test_equations_ch03_05.py::test_eq4_46_gradient_equals_sympy;
+    tests/test_arm_control.py::test_newton_refinement_reaches_target_and_gradient_descends"
 - where: text after eq 4.48 (S and C abbreviations)
   printed: "S_1234 = sin(q1 + q1 + q3 + q4); C_12345 = cos(q1 + q2 + q3), with the C definitions repeated six times with wrong arguments"
   problem: typos in the cumulative sums
   choice: "S_{1..i} = sin(q1 + … + qi), C_{1..i} = cos(q1 + … + qi), the only reading consistent with eqs 4.51-4.52 (SymPy check)"
-  checked_in: ch04_arm_control.ipynb
+  checked_in: "ch04_arm_control.ipynb; tests/test_equations_ch03_05.py::test_eq4_48_4_50_4_52_jacobian_equals_sympy_derivative"
 - where: eq 4.48 vs eqs 4.50-4.53
   printed: "[X; Z] in 4.48, ∂Y/∂q in 4.50-4.52, Y_d in 4.53"
   problem: the vertical coordinate is called Z in 4.48 and Y afterwards
@@ -33,7 +35,7 @@
   printed: "row 0: α = −π/2; row 1: θ = q1 − π/2"
   problem: eq 4.48 does not show the offsets; the table has a base row with no joint and labels l4 as '\overline{l}_4'
   choice: "standard DH A_i = Rot_z(θ)Trans_z(d)Trans_x(a)Rot_x(α): the base row maps the DH plane to X-(−Z) and the −π/2 offset turns the DH angle (from x) into the thesis angle (from vertical); the product equals eq 4.48 to 1e-12 (test)"
-  checked_in: ch04_arm_control.ipynb
+  checked_in: "ch04_arm_control.ipynb; tests/test_arm.py::test_fk_equals_dh_product"
 - where: §4.6.4 prose vs eq 4.53 (inventory C1)
   printed: "centred at (0.47, 0.56) in the prose; Y_d = 0.23 + 0.25 sin(wt) in the equation"
   problem: two different circle centres

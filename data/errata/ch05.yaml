@@ -4,7 +4,7 @@
   problem: a digit inside the obstacle map; column 1 is wall and the cell below, (2, 8), is an obstacle, so it is most
     likely an OCR-damaged obstacle mark (inventory §4)
   choice: stored as an obstacle in data/grid_fig5_4.txt; the free-cell reading gives the same 13-move optimum (tested)
-  checked_in: ch05_footstep_planning.ipynb
+  checked_in: "ch05_footstep_planning.ipynb; tests/test_rl_grid.py::test_stray_8_reading_does_not_change_the_optimum"
 - where: §5.3.1 and §5.3.2, actions a1...a4 and crash rule
   printed: '"step forward, step backward, step right and step left"; nothing about what a crash does'
   problem: the directions of a1...a4 on the map and the effect of moving into an obstacle are not given
@@ -18,7 +18,8 @@
     to bump into a wall for ever - shown in the notebook
   choice: the crash penalty is added to the distance term (r = -1 + R(x, y) of the cell kept); a crash is then never
     better than a move, and the greedy path is a BFS shortest path
-  checked_in: ch05_footstep_planning.ipynb
+  checked_in: "ch05_footstep_planning.ipynb; tests/test_rl_grid.py::test_literal_eq5_11_prefers_crashing;
+    tests/test_rl_grid.py::test_q_learning_reaches_bfs_optimal_path"
 - where: §5.3.2, text after Fig 5.5
   printed: 'the signal is "0 in all states" and -1 "in case of failure"'
   problem: contradicts eq 5.11 and the next paragraph ("the reward is minus for every step") (inventory C15)
@@ -46,7 +47,8 @@
   problem: the denominator repeats Q(s, a), so it equals |A| exp(Q(s, a)/T) and every action gets probability 1/|A|
     whatever Q and T are - the rule would never prefer good actions
   choice: denominator Σ_b exp(Q(s, b)/T), computed with the maximum subtracted (tested - sums to 1, greedy as T -> 0)
-  checked_in: ch05_footstep_planning.ipynb
+  checked_in: "ch05_footstep_planning.ipynb; tests/test_rl_grid.py::test_boltzmann_probabilities_sum_to_one;
+    tests/test_rl_grid.py::test_boltzmann_tends_to_greedy; tests/test_equations_ch03_05.py::test_eq5_5_boltzmann_equals_softmax"
 - where: eqs 5.6-5.8
   printed: "α_i(s) = μ_1^i ... μ_J^i; A(s) = Σ α_i a[i, j]; Q(s) = Σ α_i q[i, j]"
   problem: the strengths are not normalised and one index j is used for all rules
@@ -81,7 +83,7 @@
   problem: x_r is compared with itself, so for v_o > 0 the first case never holds and the reward is always -1
   choice: thresholds on the obstacle position after the step - d' = x_o' - x_r' >= 1.2 v_o Δt gives 0, 1.1 v_o Δt <= d'
     < 1.2 v_o Δt gives +1, d' < 1.1 v_o Δt gives -1 (Δt = T = 1 s); tested at both thresholds
-  checked_in: ch05_footstep_planning.ipynb
+  checked_in: "ch05_footstep_planning.ipynb; tests/test_rl_stepover.py::test_reconstructed_thresholds_of_eq_5_14"
 - where: eq 5.15
   printed: "r = -2 if (x_r > x_r - L_o) and (x_o >= x_r + L_o), 2 else"
   problem: self-comparison again, and x_o >= x_r + L_o contradicts the case x_r >= x_o
