@@ -19,6 +19,7 @@ parts:
     chapters:
       - file: reproduction_report
       - file: appendix_errata
+      - file: appendix_equations
       - file: appendix_figure_index
       - file: appendix_bibliography
       - file: appendix_abbreviations

@@ -231,3 +231,14 @@ def test_counts_table(rows):
     assert list(tab.columns) == [*ledger.VERDICTS, "total"]
     assert tab.loc["all", "total"] == len(rows)
     assert tab.loc["Chapter 5", "absent"] == 1
+
+
+def test_html_table_links_notebooks_and_labels_verdicts(rows):
+    ch4 = [r for r in rows if r.chapter == 4]
+    page = ledger.html_table(ch4, caption="Chapter 4")
+    assert page.count("<tr>") == len(ch4) + 1  # header + one row per equation
+    assert 'href="ch04_fuzzy_cmac_hcfcmac.html#re-deriving-the-learning-rules-4-204-25"' in page
+    for verdict in {r.verdict for r in ch4}:
+        assert f'title="{verdict}"' in page
+    assert "table-layout: fixed" in page and "overflow-wrap: anywhere" in page
+    assert "&#8594; denominator (Σαw^σ)^2" in page  # the 4.21 correction is shown under the printed form

@@ -29,6 +29,7 @@ This module only reads data (ground floor: ``config`` and the standard library p
 
 from __future__ import annotations
 
+import html
 import importlib
 import json
 import re
@@ -56,6 +57,8 @@ __all__ = [
     "evidence_tests",
     "to_frame",
     "counts",
+    "html_table",
+    "VERDICT_STYLE",
 ]
 
 VERDICTS: tuple[str, ...] = ("re-derived: correct", "erratum: corrected", "not checkable", "definition", "absent")
@@ -338,3 +341,65 @@ def counts(rows: list[Row]):
     tab.loc["all"] = tab.sum(axis=0)
     tab.index = [f"Chapter {i}" if i != "all" else "all" for i in tab.index]
     return tab
+
+
+#: Short label and colour of each verdict on the appendix page.
+VERDICT_STYLE: dict[str, tuple[str, str]] = {
+    "re-derived: correct": ("correct", "#2e7d32"),
+    "erratum: corrected": ("erratum", "#c62828"),
+    "not checkable": ("not checkable", "#6d4c41"),
+    "definition": ("definition", "#1565c0"),
+    "absent": ("absent", "#757575"),
+}
+
+
+#: CSS of the appendix tables: fixed layout, wrapped text (also inside code), fits a 1280 px window.
+STYLE = """<style>
+table.eq-ledger {table-layout: fixed; width: 100%; border-collapse: collapse; font-size: 0.82em}
+table.eq-ledger caption {caption-side: top; text-align: left; font-weight: bold; font-size: 1.1em}
+table.eq-ledger th {text-align: left; border-bottom: 2px solid #999}
+table.eq-ledger td {vertical-align: top; overflow-wrap: anywhere; word-break: break-word; padding: 2px 4px;
+                    border-top: 1px solid #ddd}
+table.eq-ledger code {overflow-wrap: anywhere; white-space: normal; font-size: 0.95em}
+table.eq-ledger span.verdict {color: white; border-radius: 3px; padding: 0 4px; display: inline-block}
+</style>"""
+
+
+def _evidence_html(ev: str) -> str:
+    m = NB_RE.match(ev)
+    if m:
+        name, anchor = m.groups()
+        return (f'<a href="{html.escape(name)}.html#{html.escape(anchor)}">{html.escape(name)}</a>'
+                f' <span style="color:#555">§&#8239;{html.escape(anchor)}</span>')
+    path, func = ev.split("::")
+    return f'<code title="{html.escape(ev)}">{html.escape(Path(path).stem)}::{html.escape(func)}</code>'
+
+
+def html_table(rows: list[Row], caption: str = "") -> str:
+    """One chapter's rows as an HTML table that wraps inside ~1280 px: equation, printed form (with the
+    correction or the reason underneath), verdict label, evidence (notebook links, test ids) and the
+    implementing function."""
+    colw = (("eq", "6%"), ("printed / correction", "34%"), ("verdict", "10%"), ("evidence", "30%"),
+            ("implemented in", "20%"))
+    out = [STYLE, '<table class="eq-ledger">']
+    if caption:
+        out.append(f"<caption>{html.escape(caption)}</caption>")
+    out.append("<colgroup>" + "".join(f'<col style="width:{w}">' for _, w in colw) + "</colgroup>")
+    out.append("<thead><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h, _ in colw) + "</tr></thead><tbody>")
+    for r in rows:
+        label, colour = VERDICT_STYLE[r.verdict]
+        note = ""
+        if r.correction:
+            note = f'<br><span style="color:#c62828">&#8594; {html.escape(r.correction)}</span>'
+        elif r.reason:
+            note = f'<br><span style="color:#6d4c41">{html.escape(r.reason)}</span>'
+        if r.erratum:
+            note += f'<br><span style="color:#555">errata: {html.escape(r.erratum)}</span>'
+        badge = (f'<span class="verdict" title="{html.escape(r.verdict)}" style="background:{colour}">'
+                 f"{html.escape(label)}</span>")
+        ev = "<br>".join(_evidence_html(e) for e in r.evidence) or "&#8212;"
+        impl = f"<code>{html.escape(r.implemented_in)}</code>" if r.implemented_in else "&#8212;"
+        out.append(f"<tr><td><b>{html.escape(r.eq)}</b></td><td>{html.escape(r.printed)}{note}</td>"
+                   f"<td>{badge}</td><td>{ev}</td><td>{impl}</td></tr>")
+    out.append("</tbody></table>")
+    return "\n".join(out)
