@@ -31,7 +31,7 @@ from thesis_lib.cmac import (
 from thesis_lib.rl import FuzzyQLearner, RuleBase, TriangularPartition, boltzmann_probs
 from thesis_lib.rl.qlearning import q_update
 from thesis_lib.robots.arm import THESIS_LINK_LENGTHS, PlanarArm, resolved_rate_step
-from thesis_lib.robots.arm_control import cost_gradient
+from thesis_lib.robots.arm_control import Rollout, cost_gradient
 
 finite = st.floats(-5, 5, allow_nan=False, allow_infinity=False)
 
@@ -270,6 +270,25 @@ def test_eq4_32_4_34_memory_size_equals_a_brute_force_count(dims, n_layers, n0):
     assert (printed == touched) == (dims == 2)
 
 
+def test_eq4_35_4_36_4_38_targets_and_the_sin_domain():
+    """Eq 4.35: with Table 4.1's Δq = 0.0148 and N_l = 15 the printed domain [0, 1] gives 89 cells, [0, 2π]
+    gives the reported 434, and sin only reaches [-1, 1] on the longer domain. Eqs 4.36/4.38: the
+    experiment targets equal the printed formulas and cover the stated ranges."""
+    from thesis_lib.experiments import ch04_cmac as E
+
+    assert memory_size(0.0148, 15, 0.0, 1.0) == 89
+    assert memory_size(0.0148, 15, 0.0, 2 * np.pi) == 434
+    assert np.sin(np.linspace(0, 1, 101)).max() < 0.85 and np.sin(np.linspace(0, 2 * np.pi, 101)).min() < -0.99
+    assert E.TABLE41["SIN"]["low"] == 0.0 and E.TABLE41["SIN"]["high"] == pytest.approx(2 * np.pi)
+    g = np.linspace(0, 1, 201)
+    X = np.stack(np.meshgrid(g, g, indexing="ij"), -1).reshape(-1, 2)
+    f = E.fsin(X)
+    assert np.allclose(f, np.sin(2 * np.pi * X[:, 0] + 1) ** 2 * np.sin(2 * np.pi * X[:, 1] - 1) ** 2)
+    assert f.min() >= 0 and f.max() <= 1 and f.max() > 0.99
+    x = np.linspace(-np.pi, np.pi, 301)
+    assert np.allclose(E.sin_cos(x), np.sqrt(2) * np.sin(x + np.pi / 4))
+
+
 @settings(max_examples=40, deadline=None)
 @given(st.lists(st.tuples(finite, finite), min_size=1, max_size=30))
 def test_eq4_37_4_39_4_40_metrics_against_numpy_and_sklearn(pairs):
@@ -377,6 +396,14 @@ def test_sec4_1_one_wm_step_scales_the_error_by_one_minus_lr_sum_q2(factor):
     e1 = yd - net.predict(x)[0]
     assert e1 == pytest.approx(e0 * (1 - lr * s2), rel=1e-9)
     assert (abs(e1) < abs(e0)) == (factor < 1)
+
+
+def test_eq4_54_norm_error_is_the_euclidean_distance():
+    """Eq 4.54: E_norm(t) = sqrt((X_d − X)² + (Y_d − Y)²) for every sample of a rollout."""
+    rng = np.random.default_rng(12)
+    x, xd = rng.normal(size=(50, 2)), rng.normal(size=(50, 2))
+    path = Rollout(t=np.arange(50) * 0.01, q=np.zeros((50, 5)), x=x, xd=xd, dt=0.01)
+    assert np.allclose(path.norm_error, np.hypot(xd[:, 0] - x[:, 0], xd[:, 1] - x[:, 1]))
 
 
 # =============================================================================================== chapter 5

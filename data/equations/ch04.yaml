@@ -243,12 +243,14 @@
   verdict: "erratum: corrected"
   correction: "domain [0, 2π] (the only one consistent with N_c = 434 of Table 4.1 and the range [-1, 1])"
   evidence:
+    - tests/test_equations_ch03_05.py::test_eq4_35_4_36_4_38_targets_and_the_sin_domain
     - tests/test_cmac_albus.py::test_memory_size_table_4_1
   erratum: "eq 4.35"
 - eq: "4.36"
   printed: "FSIN = sin^2(2πx1 + 1) sin^2(2πx2 - 1), [0, 1]^2 → [0, 1]"
   verdict: "definition"
-  evidence: []
+  evidence:
+    - tests/test_equations_ch03_05.py::test_eq4_35_4_36_4_38_targets_and_the_sin_domain
   implemented_in: thesis_lib.experiments.ch04_cmac.fsin
 - eq: "4.37"
   printed: "E_square = sqrt(Σ(y^d - y)^2 / Σ(y^d)^2), called a mean squared error"
@@ -262,7 +264,8 @@
 - eq: "4.38"
   printed: "y = sin x + cos x, -π ≤ x ≤ π"
   verdict: "definition"
-  evidence: []
+  evidence:
+    - tests/test_equations_ch03_05.py::test_eq4_35_4_36_4_38_targets_and_the_sin_domain
   implemented_in: thesis_lib.experiments.ch04_cmac.sin_cos
 - eq: "4.39"
   printed: "TAE = Σ abs(Y^d - Y), n = total iteration number"
@@ -383,7 +386,8 @@
 - eq: "4.54"
   printed: "E_norm = sqrt((X_d - X)^2 + (Y_d - Y)^2)"
   verdict: "definition"
-  evidence: []
+  evidence:
+    - tests/test_equations_ch03_05.py::test_eq4_54_norm_error_is_the_euclidean_distance
   implemented_in: thesis_lib.robots.arm_control.Rollout.norm_error
 - eq: "4.55"
   printed: "E_av = Σ_{n=1}^{2π/(wΔt)} E_norm(nΔt) / (2π/(wΔt))"
