@@ -121,10 +121,11 @@ def test_every_corrected_equation_links_its_erratum(rows):
 
 # ------------------------------------------------------------------------------------------------ errata claims
 def test_errata_that_claim_a_check_point_at_code_that_does_it(collected):
-    """An errata entry whose choice says SymPy/derived/checked/verified/tested must name, in checked_in, a
+    """An errata entry whose problem or choice says SymPy/derived/checked/verified/tested must name, in checked_in, a
     test that exists or a notebook that exists; a SymPy claim needs a named test or notebook using SymPy."""
     for e in _errata_entries():
-        if not CLAIM.search(e["choice"]):
+        claim = e["problem"] + " " + e["choice"]
+        if not CLAIM.search(claim):
             continue
         tests = _test_ids(e["checked_in"])
         notebooks = re.findall(r"\b(\w+\.ipynb)\b", e["checked_in"])
@@ -133,7 +134,7 @@ def test_errata_that_claim_a_check_point_at_code_that_does_it(collected):
             assert t in collected, (e["where"], t)
         for nb in notebooks:
             assert (config.ROOT / "book" / nb).is_file(), (e["where"], nb)
-        if re.search("sympy", e["choice"], re.IGNORECASE):
+        if re.search("sympy", claim, re.IGNORECASE):
             sources = [(config.ROOT / "book" / nb).read_text(encoding="utf-8") for nb in notebooks]
             for t in tests:
                 path, func = t.split("::")

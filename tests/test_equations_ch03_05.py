@@ -28,8 +28,7 @@ from thesis_lib.cmac import (
     rmse,
     tae,
 )
-from thesis_lib.rl import FuzzyQLearner, RuleBase, TriangularPartition, boltzmann_probs
-from thesis_lib.rl.qlearning import q_update
+from thesis_lib.rl import FuzzyQLearner, QLearner, RuleBase, TriangularPartition, boltzmann_probs
 from thesis_lib.robots.arm import THESIS_LINK_LENGTHS, PlanarArm, resolved_rate_step
 from thesis_lib.robots.arm_control import Rollout, cost_gradient
 
@@ -72,7 +71,8 @@ def test_eq3_4_is_the_fixed_point_of_q_learning_with_beta_one(gamma):
     """Eq 3.4 on a deterministic corridor (reward -1 per move, goal terminal): repeated β = 1 updates
     (eq 5.3) reach the closed form Q*(k, right) = -(1 - γ^k)/(1 - γ), and the table satisfies 3.4 exactly."""
     n = 6  # states 0..5, state 5 is the goal; actions 0 = left (stay at 0), 1 = right
-    Q = np.zeros((n, 2))
+    agent = QLearner(n, 2, gamma=gamma, beta=1.0)
+    Q = agent.Q
 
     def step(s, a):
         s2 = max(s - 1, 0) if a == 0 else s + 1
@@ -82,7 +82,7 @@ def test_eq3_4_is_the_fixed_point_of_q_learning_with_beta_one(gamma):
         for s in range(n - 1):
             for a in (0, 1):
                 s2, r, done = step(s, a)
-                q_update(Q, s, a, r, s2, done, gamma=gamma, beta=1.0)
+                agent.update(s, a, r, s2, done)
     k = n - 1 - np.arange(n - 1)  # moves to the goal
     assert np.allclose(Q[: n - 1, 1], -(1 - gamma**k) / (1 - gamma))
     for s in range(n - 1):

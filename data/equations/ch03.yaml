@@ -29,7 +29,7 @@
   evidence:
     - tests/test_equations_ch03_05.py::test_eq3_4_is_the_fixed_point_of_q_learning_with_beta_one
     - book/ch03_q_lambda.ipynb#the-transition-rule-eq-3-4
-  implemented_in: thesis_lib.rl.qlearning.q_update
+  implemented_in: thesis_lib.rl.QLearner.update
   erratum: "eq 3.4 (\"Q-learning transition rule\")"
 - eq: "3.5"
   printed: "P^a_{ss'} = Pr{s_{t+1} = s' | s_t = s, a_t = a}"

@@ -22,7 +22,7 @@
   correction: "μ(x) = exp(-((x - m)/σ)^2); σ is a width, not a variance"
   evidence:
     - tests/test_equations_ch03_05.py::test_eq4_4_4_5_receptive_field_bracket
-  implemented_in: thesis_lib.cmac.fuzzy.gaussian_log_activation
+  implemented_in: thesis_lib.cmac.FuzzyCMAC.normalised_activations
   erratum: "eq 4.4 and eq 4.5"
 - eq: "4.5"
   printed: "α_j = Π_{i=1}^{N_D} exp(-(x_i - m_ij/σ_ij)^2)"
@@ -31,7 +31,7 @@
   evidence:
     - tests/test_equations_ch03_05.py::test_eq4_4_4_5_receptive_field_bracket
     - tests/test_equations_ch03_05.py::test_eq4_6_4_7_tsk_output_by_hand
-  implemented_in: thesis_lib.cmac.fuzzy.gaussian_log_activation
+  implemented_in: thesis_lib.cmac.FuzzyCMAC.normalised_activations
   erratum: "eq 4.4 and eq 4.5"
 - eq: "4.6"
   printed: "y = Σ_j α_j (a_0j + Σ_i a_ij x_i) / Σ_j α_j"

@@ -8,7 +8,7 @@
   evidence:
     - tests/test_rl_grid.py::test_single_learner_matches_equation_5_2
     - tests/test_equations_ch03_05.py::test_eq3_4_is_the_fixed_point_of_q_learning_with_beta_one
-  implemented_in: thesis_lib.rl.qlearning.q_update
+  implemented_in: thesis_lib.rl.QLearner.update
   erratum: "eq 5.1"
 - eq: "5.2"
   printed: "Q(s_t, a_t) ← Q(s_t, a_t) + β[r_t + γ V(s_{t+1}) - Q(s_t, a_t)]"
@@ -16,13 +16,13 @@
   evidence:
     - tests/test_rl_grid.py::test_single_learner_matches_equation_5_2
     - tests/test_rl_grid.py::test_q_learning_reaches_bfs_optimal_path
-  implemented_in: thesis_lib.rl.qlearning.q_update
+  implemented_in: thesis_lib.rl.QLearner.update
 - eq: "5.3"
   printed: "Q(s_t, a_t) = r_t + γ max Q(s_{t+1}, ·)"
   verdict: "re-derived: correct"
   evidence:
     - tests/test_equations_ch03_05.py::test_eq3_4_is_the_fixed_point_of_q_learning_with_beta_one
-  implemented_in: thesis_lib.rl.qlearning.q_update
+  implemented_in: thesis_lib.rl.QLearner.update
   erratum: "§5.3.2, update rule and parameters"
 - eq: "5.4"
   printed: "a = argmax_b Q(x, b)"
