@@ -22,8 +22,9 @@ from thesis_lib import config, ledger
 
 EXPECTED = {
     3: [f"3.{i}" for i in range(1, 7)],
-    4: [f"4.{i}" for i in range(1, 56)] + ["4.25b"],          # 4.25b: the unnumbered Δσ_ij rule after 4.25
-    5: [f"5.{i}" for i in range(1, 17)] + ["§5.7.2", "§5.7.3"],  # 5.13 is cited but absent; two unnumbered rules
+    4: [f"4.{i}" for i in range(1, 56)] + ["4.25b"],  # 4.25b: the unnumbered Δσ_ij rule after 4.25
+    5: [f"5.{i}" for i in range(1, 17)]
+    + ["§5.7.2", "§5.7.3"],  # 5.13 is cited but absent; two unnumbered rules
 }
 THESIS = config.ROOT.parent / "shared" / "thesis" / "000_0a85f5cb05f18e9b.txt"
 CH3_5_LINES = (416, 1555)  # 1-based, inclusive: Chapters 3-5 of the thesis text
@@ -44,8 +45,13 @@ def collected(rows):
     files = sorted(set(refs) | errata_refs)
     missing = [f for f in files if not (config.ROOT / f).is_file()]
     assert not missing, f"evidence names test files that do not exist: {missing}"
-    out = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider", *files],
-                         cwd=config.ROOT, capture_output=True, text=True, timeout=300)
+    out = subprocess.run(
+        [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider", *files],
+        cwd=config.ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
     return {re.sub(r"\[.*\]$", "", line.strip()) for line in out.stdout.splitlines() if "::" in line}
 
@@ -61,7 +67,7 @@ def _test_ids(text: str) -> list[str]:
     return re.findall(r"tests/test_\w+\.py::test_\w+", text)
 
 
-# ------------------------------------------------------------------------------------------------ (a) coverage
+# ------------------------------------------------------------ (a) coverage
 @pytest.mark.parametrize("chapter", sorted(EXPECTED))
 def test_every_numbered_equation_has_exactly_one_row(rows, chapter):
     got = [r.eq for r in rows if r.chapter == chapter]
@@ -73,7 +79,7 @@ def test_every_numbered_equation_has_exactly_one_row(rows, chapter):
 def test_expected_list_contains_every_number_found_in_the_thesis_text():
     if not THESIS.is_file():
         pytest.skip(f"thesis text not available at {THESIS}")
-    lines = THESIS.read_text(encoding="utf-8").splitlines()[CH3_5_LINES[0] - 1: CH3_5_LINES[1]]
+    lines = THESIS.read_text(encoding="utf-8").splitlines()[CH3_5_LINES[0] - 1 : CH3_5_LINES[1]]
     found = set(re.findall(r"\(([345]\.\d{1,2})\)", "\n".join(lines)))
     expected = {e for v in EXPECTED.values() for e in v}
     assert found, "the regex found no equation number: wrong line range?"
@@ -86,9 +92,11 @@ def test_absent_equation_5_13_is_marked_absent(rows):
     assert all(x.verdict != "absent" for x in rows if x.eq != "5.13")
 
 
-# ------------------------------------------------------------------------------------------------ (b) evidence exists
+# ------------------------------------------------------------ (b) evidence exists
 def test_evidence_tests_exist(rows, collected):
-    missing = [(r.eq, ev) for r in rows for ev in r.evidence if ev.startswith("tests/") and ev not in collected]
+    missing = [
+        (r.eq, ev) for r in rows for ev in r.evidence if ev.startswith("tests/") and ev not in collected
+    ]
     assert missing == []
 
 
@@ -96,21 +104,23 @@ def test_evidence_notebooks_and_anchors_exist(rows):
     assert ledger.check_notebook_refs(rows) == []
 
 
-# ------------------------------------------------------------------------------------------------ (c) implemented_in
+# ------------------------------------------------------------ (c) implemented_in
 def test_implemented_in_imports(rows):
     assert ledger.check_implemented(rows) == []
     assert sum(r.implemented_in is not None for r in rows) >= 50
 
 
-# ------------------------------------------------------------------------------------------------ (d) claims need evidence
+# ------------------------------------------------------------ (d) claims need evidence
 def test_claims_have_evidence(rows):
-    bad = [r.eq for r in rows if r.verdict in ("re-derived: correct", "erratum: corrected") and not r.evidence]
+    bad = [
+        r.eq for r in rows if r.verdict in ("re-derived: correct", "erratum: corrected") and not r.evidence
+    ]
     assert bad == []
     assert all(r.correction for r in rows if r.verdict == "erratum: corrected")
     assert all(r.reason for r in rows if r.verdict in ("not checkable", "absent"))
 
 
-# ------------------------------------------------------------------------------------------------ (e) erratum links
+# ------------------------------------------------------------ (e) erratum links
 def test_erratum_links_match_an_errata_entry(rows):
     assert ledger.check_erratum_links(rows) == []
 
@@ -119,10 +129,10 @@ def test_every_corrected_equation_links_its_erratum(rows):
     assert [r.eq for r in rows if r.verdict == "erratum: corrected" and r.erratum is None] == []
 
 
-# ------------------------------------------------------------------------------------------------ errata claims
+# ------------------------------------------------------------ errata claims
 def test_errata_that_claim_a_check_point_at_code_that_does_it(collected):
-    """An errata entry whose problem or choice says SymPy/derived/checked/verified/tested must name, in checked_in, a
-    test that exists or a notebook that exists; a SymPy claim needs a named test or notebook using SymPy."""
+    """An errata entry whose problem or choice says SymPy/derived/checked/verified/tested must name, in
+    checked_in, a test or a notebook that exists; a SymPy claim needs a named test or notebook using SymPy."""
     for e in _errata_entries():
         claim = e["problem"] + " " + e["choice"]
         if not CLAIM.search(claim):
@@ -154,30 +164,43 @@ def test_new_equation_checks_are_referenced_by_the_ledger(rows):
     text = (config.ROOT / "tests" / "test_equations_ch03_05.py").read_text(encoding="utf-8")
     names = set(re.findall(r"^def (test_\w+)\(", text, re.M))
     assert len(names) >= 20
-    used = {ev.split("::")[1] for r in rows for ev in r.evidence if ev.startswith("tests/test_equations_ch03_05.py")}
+    used = {
+        ev.split("::")[1]
+        for r in rows
+        for ev in r.evidence
+        if ev.startswith("tests/test_equations_ch03_05.py")
+    }
     errata_used = {t.split("::")[1] for e in _errata_entries() for t in _test_ids(e["checked_in"])}
     assert sorted(names - used - errata_used) == []
 
 
-# ------------------------------------------------------------------------------------------------ schema
-GOOD = {"eq": "4.21", "printed": "x", "verdict": "re-derived: correct", "evidence": ["tests/test_a.py::test_b"]}
+# ------------------------------------------------------------ schema
+GOOD = {
+    "eq": "4.21",
+    "printed": "x",
+    "verdict": "re-derived: correct",
+    "evidence": ["tests/test_a.py::test_b"],
+}
 
 
-@pytest.mark.parametrize("change,match", [
-    ({"eq": 4.1}, "quoted"),
-    ({"eq": "4.x"}, "eq must look like"),
-    ({"eq": "5.1"}, "another chapter"),
-    ({"verdict": "correct"}, "verdict must be one of"),
-    ({"evidence": []}, "needs at least one evidence"),
-    ({"evidence": ["tests/test_a.py"]}, "neither"),
-    ({"evidence": "tests/test_a.py::test_b"}, "list of strings"),
-    ({"verdict": "erratum: corrected", "erratum": "eq 4.21"}, "needs a 'correction'"),
-    ({"verdict": "erratum: corrected", "correction": "y"}, "needs an 'erratum' link"),
-    ({"verdict": "not checkable", "evidence": []}, "needs a 'reason'"),
-    ({"implemented_in": "no dots"}, "dotted path"),
-    ({"colour": "red"}, "unknown field"),
-    ({"printed": "  "}, "printed"),
-])
+@pytest.mark.parametrize(
+    "change,match",
+    [
+        ({"eq": 4.1}, "quoted"),
+        ({"eq": "4.x"}, "eq must look like"),
+        ({"eq": "5.1"}, "another chapter"),
+        ({"verdict": "correct"}, "verdict must be one of"),
+        ({"evidence": []}, "needs at least one evidence"),
+        ({"evidence": ["tests/test_a.py"]}, "neither"),
+        ({"evidence": "tests/test_a.py::test_b"}, "list of strings"),
+        ({"verdict": "erratum: corrected", "erratum": "eq 4.21"}, "needs a 'correction'"),
+        ({"verdict": "erratum: corrected", "correction": "y"}, "needs an 'erratum' link"),
+        ({"verdict": "not checkable", "evidence": []}, "needs a 'reason'"),
+        ({"implemented_in": "no dots"}, "dotted path"),
+        ({"colour": "red"}, "unknown field"),
+        ({"printed": "  "}, "printed"),
+    ],
+)
 def test_schema_errors_name_the_field(change, match):
     row = {**GOOD, **change}
     with pytest.raises(ledger.LedgerError, match=match):
@@ -195,20 +218,37 @@ def test_schema_rejects_duplicates_and_missing_fields():
 
 
 def test_link_checkers_report_bad_links(tmp_path):
-    bad = ledger.validate_rows([{"eq": "4.1", "printed": "x", "verdict": "definition", "evidence": [
-        "book/ch04_fuzzy_cmac_hcfcmac.ipynb#no-such-heading", "book/no_such_notebook.ipynb#x"],
-        "implemented_in": "thesis_lib.cmac.NoSuchThing", "erratum": "eq 99.9"}], 4)
+    bad = ledger.validate_rows(
+        [
+            {
+                "eq": "4.1",
+                "printed": "x",
+                "verdict": "definition",
+                "evidence": [
+                    "book/ch04_fuzzy_cmac_hcfcmac.ipynb#no-such-heading",
+                    "book/no_such_notebook.ipynb#x",
+                ],
+                "implemented_in": "thesis_lib.cmac.NoSuchThing",
+                "erratum": "eq 99.9",
+            }
+        ],
+        4,
+    )
     assert len(ledger.check_notebook_refs(bad)) == 2
     assert len(ledger.check_implemented(bad)) == 1
     assert len(ledger.check_erratum_links(bad)) == 1
 
 
 def test_missing_chapters_are_skipped_and_new_ones_picked_up(tmp_path):
-    (tmp_path / "ch03.yaml").write_text(yaml.safe_dump([{"eq": "3.1", "printed": "U", "verdict": "definition",
-                                                         "evidence": []}]), encoding="utf-8")
+    (tmp_path / "ch03.yaml").write_text(
+        yaml.safe_dump([{"eq": "3.1", "printed": "U", "verdict": "definition", "evidence": []}]),
+        encoding="utf-8",
+    )
     assert [r.eq for r in ledger.load(directory=tmp_path)] == ["3.1"]
-    (tmp_path / "ch06.yaml").write_text(yaml.safe_dump([{"eq": "6.1", "printed": "x_a", "verdict": "definition",
-                                                         "evidence": []}]), encoding="utf-8")
+    (tmp_path / "ch06.yaml").write_text(
+        yaml.safe_dump([{"eq": "6.1", "printed": "x_a", "verdict": "definition", "evidence": []}]),
+        encoding="utf-8",
+    )
     assert [r.chapter for r in ledger.load(directory=tmp_path)] == [3, 6]
     assert ledger.load(chapter=5, directory=tmp_path) == []
     assert ledger.load(directory=tmp_path / "nothing") == []
@@ -220,8 +260,13 @@ def test_missing_chapters_are_skipped_and_new_ones_picked_up(tmp_path):
 def test_heading_ids_are_the_sphinx_section_ids():
     docutils = pytest.importorskip("docutils.nodes")
     nb = json.loads((config.ROOT / "book" / "ch04_fuzzy_cmac_hcfcmac.ipynb").read_text(encoding="utf-8"))
-    titles = [line.lstrip("#").strip() for c in nb["cells"] if c["cell_type"] == "markdown"
-              for line in "".join(c["source"]).splitlines() if line.startswith("#")]
+    titles = [
+        line.lstrip("#").strip()
+        for c in nb["cells"]
+        if c["cell_type"] == "markdown"
+        for line in "".join(c["source"]).splitlines()
+        if line.startswith("#")
+    ]
     assert titles
     for t in titles + ["Re-deriving the rules 4.20–4.25", "Ø and ß"]:
         assert ledger.heading_id(t) == docutils.make_id(t)

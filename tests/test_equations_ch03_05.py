@@ -39,7 +39,7 @@ finite = st.floats(-5, 5, allow_nan=False, allow_infinity=False)
 @settings(max_examples=25, deadline=None)
 @given(st.integers(0, 10**6), st.integers(2, 6), st.integers(1, 2))
 def test_eq3_1_3_3_output_is_association_vector_times_weights(seed, n_layers, dims):
-    """Eq 3.1/3.3: U = a(x)ᵀ W with a binary a(x) holding exactly one 1 per layer (erratum to 3.3: not N_e)."""
+    """Eq 3.1/3.3: U = a(x)ᵀ W with a binary a(x) holding exactly one 1 per layer (3.3 erratum: not N_e)."""
     rng = np.random.default_rng(seed)
     net = AlbusCMAC(0.1, n_layers, 0.0, 1.0, dims=dims)
     W = rng.normal(size=net.memory.data.shape)
@@ -135,13 +135,16 @@ def test_eq4_6_4_7_tsk_output_by_hand(seed):
     net.consequents[:] = rng.normal(size=net.consequents.shape)
     x = rng.uniform(-1, 1, 2)
     alpha = _hand_alpha(x, net.centres, net.widths)
-    num = sum(alpha[j] * (net.consequents[j, 0, 0] + sum(net.consequents[j, 1 + i, 0] * x[i] for i in range(2)))
-              for j in range(net.n_cells))
+    num = sum(
+        alpha[j] * (net.consequents[j, 0, 0] + sum(net.consequents[j, 1 + i, 0] * x[i] for i in range(2)))
+        for j in range(net.n_cells)
+    )
     assert net.predict(x.reshape(1, -1))[0] == pytest.approx(num / alpha.sum(), rel=1e-10, abs=1e-12)
 
 
 def _sympy_hcfcmac_gradient(x_val, yd, rows, layout):
-    """∂E/∂(w^m, w^σ, m, σ) of E = ½(y_d - y)², y = Σ α w^σ w^m / Σ α w^σ, α = Π exp(-((x - m)/σ)²), by SymPy."""
+    """∂E/∂(w^m, w^σ, m, σ) of E = ½(y_d - y)² by SymPy, for y = Σ α w^σ w^m / Σ α w^σ and
+    α = Π exp(-((x - m)/σ)²)."""
     K = rows.shape[0]
     wm = sp.symbols(f"wm0:{K}", real=True)
     ws = sp.symbols(f"ws0:{K}", positive=True)
@@ -197,7 +200,7 @@ def test_eq4_20_4_25_hcfcmac_gradients_equal_sympy(seed):
 
 
 def test_eq4_22_and_4_20_online_step_is_lr_times_error_times_q():
-    """Eqs 4.18/4.20/4.22: one online step changes w^m_j by L_r E_r q_j with E_r = y_d - y (measured before)."""
+    """Eqs 4.18/4.20/4.22: one online step changes w^m_j by L_r E_r q_j, E_r = y_d - y measured before."""
     rng = np.random.default_rng(5)
     net = HCFCMAC.uniform(5, 0.0, 1.0, neighbourhood=0.6)
     L = net.layout
@@ -278,7 +281,9 @@ def test_eq4_35_4_36_4_38_targets_and_the_sin_domain():
 
     assert memory_size(0.0148, 15, 0.0, 1.0) == 89
     assert memory_size(0.0148, 15, 0.0, 2 * np.pi) == 434
-    assert np.sin(np.linspace(0, 1, 101)).max() < 0.85 and np.sin(np.linspace(0, 2 * np.pi, 101)).min() < -0.99
+    assert (
+        np.sin(np.linspace(0, 1, 101)).max() < 0.85 and np.sin(np.linspace(0, 2 * np.pi, 101)).min() < -0.99
+    )
     assert E.TABLE41["SIN"]["low"] == 0.0 and E.TABLE41["SIN"]["high"] == pytest.approx(2 * np.pi)
     g = np.linspace(0, 1, 201)
     X = np.stack(np.meshgrid(g, g, indexing="ij"), -1).reshape(-1, 2)

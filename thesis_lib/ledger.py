@@ -61,9 +61,23 @@ __all__ = [
     "VERDICT_STYLE",
 ]
 
-VERDICTS: tuple[str, ...] = ("re-derived: correct", "erratum: corrected", "not checkable", "definition", "absent")
-FIELDS: tuple[str, ...] = ("eq", "printed", "verdict", "correction", "reason", "evidence", "implemented_in",
-                           "erratum")
+VERDICTS: tuple[str, ...] = (
+    "re-derived: correct",
+    "erratum: corrected",
+    "not checkable",
+    "definition",
+    "absent",
+)
+FIELDS: tuple[str, ...] = (
+    "eq",
+    "printed",
+    "verdict",
+    "correction",
+    "reason",
+    "evidence",
+    "implemented_in",
+    "erratum",
+)
 REQUIRED: tuple[str, ...] = ("eq", "printed", "verdict", "evidence")
 
 EQ_RE = re.compile(r"^(?:(\d+)\.\d+[a-z]?|§(\d+)(?:\.\d+)+)$")
@@ -131,9 +145,9 @@ def validate_rows(entries, chapter: int, source: str = "<rows>") -> list[Row]:
             raise LedgerError(f"{where}: a row must be a mapping, got {type(e).__name__}")
         eq = e.get("eq")
         if isinstance(eq, (int, float)) and not isinstance(eq, bool):
-            raise LedgerError(f"{where}: eq must be quoted (\"4.10\", not {eq!r}: YAML reads 4.10 as 4.1)")
+            raise LedgerError(f'{where}: eq must be quoted ("4.10", not {eq!r}: YAML reads 4.10 as 4.1)')
         if not isinstance(eq, str) or not EQ_RE.match(eq):
-            raise LedgerError(f"{where}: eq must look like \"4.21\", \"4.25b\" or \"§5.7.2\", got {eq!r}")
+            raise LedgerError(f'{where}: eq must look like "4.21", "4.25b" or "§5.7.2", got {eq!r}')
         where = f"{source} eq {eq}"
         m = EQ_RE.match(eq)
         if int(m.group(1) or m.group(2)) != chapter:
@@ -160,27 +174,46 @@ def validate_rows(entries, chapter: int, source: str = "<rows>") -> list[Row]:
             raise LedgerError(f"{where}: evidence must be a list of strings, got {ev!r}")
         for x in ev:
             if not (TEST_RE.match(x) or NB_RE.match(x)):
-                raise LedgerError(f"{where}: evidence item {x!r} is neither 'tests/test_x.py::test_y' nor "
-                                  "'book/<notebook>.ipynb#<anchor>'")
+                raise LedgerError(
+                    f"{where}: evidence item {x!r} is neither 'tests/test_x.py::test_y' nor "
+                    "'book/<notebook>.ipynb#<anchor>'"
+                )
         if len(set(ev)) != len(ev):
             raise LedgerError(f"{where}: evidence lists an item twice")
         correction = _opt_str(e, "correction", where)
         reason = _opt_str(e, "reason", where)
         impl = _opt_str(e, "implemented_in", where)
         if impl is not None and not DOTTED_RE.match(impl):
-            raise LedgerError(f"{where}: implemented_in must be a dotted path like 'thesis_lib.cmac.tae', got {impl!r}")
+            raise LedgerError(
+                f"{where}: implemented_in must be a dotted path like 'thesis_lib.cmac.tae', got {impl!r}"
+            )
         erratum = _opt_str(e, "erratum", where)
         if verdict in ("re-derived: correct", "erratum: corrected") and not ev:
-            raise LedgerError(f"{where}: verdict {verdict!r} needs at least one evidence item (a test or notebook)")
+            raise LedgerError(
+                f"{where}: verdict {verdict!r} needs at least one evidence item (a test or notebook)"
+            )
         if verdict == "erratum: corrected":
             if correction is None:
                 raise LedgerError(f"{where}: verdict 'erratum: corrected' needs a 'correction'")
             if erratum is None:
-                raise LedgerError(f"{where}: verdict 'erratum: corrected' needs an 'erratum' link (an errata `where`)")
+                raise LedgerError(
+                    f"{where}: verdict 'erratum: corrected' needs an 'erratum' link (an errata `where`)"
+                )
         if verdict in ("not checkable", "absent") and reason is None:
             raise LedgerError(f"{where}: verdict {verdict!r} needs a 'reason'")
-        rows.append(Row(chapter=chapter, eq=eq, printed=printed, verdict=verdict, evidence=tuple(ev),
-                        correction=correction, reason=reason, implemented_in=impl, erratum=erratum))
+        rows.append(
+            Row(
+                chapter=chapter,
+                eq=eq,
+                printed=printed,
+                verdict=verdict,
+                evidence=tuple(ev),
+                correction=correction,
+                reason=reason,
+                implemented_in=impl,
+                erratum=erratum,
+            )
+        )
     return rows
 
 
@@ -220,8 +253,18 @@ def heading_id(text: str) -> str:
         from docutils.nodes import make_id
     except ImportError:  # pragma: no cover - docutils ships with the book dependencies
         s = text.lower()
-        s = s.translate({0x00DF: "sz", 0x00E6: "ae", 0x0153: "oe", 0x00F8: "o", 0x0111: "d", 0x0127: "h",
-                         0x0131: "i", 0x0142: "l"})
+        s = s.translate(
+            {
+                0x00DF: "sz",
+                0x00E6: "ae",
+                0x0153: "oe",
+                0x00F8: "o",
+                0x0111: "d",
+                0x0127: "h",
+                0x0131: "i",
+                0x0142: "l",
+            }
+        )
         s = unicodedata.normalize("NFKD", s).encode("ascii", "ignore").decode("ascii")
         s = re.sub(r"[^a-z0-9]+", "-", " ".join(s.split()))
         return re.sub(r"^[-0-9]+|-+$", "", s)
@@ -258,8 +301,11 @@ def notebook_anchors(path: Path) -> set[str]:
 def check_erratum_links(rows: list[Row], wheres: set[str] | None = None) -> list[str]:
     """Problems: rows whose ``erratum`` is not the ``where`` of an errata entry."""
     wheres = errata_wheres() if wheres is None else wheres
-    return [f"eq {r.eq}: erratum {r.erratum!r} matches no errata entry's `where`" for r in rows
-            if r.erratum is not None and r.erratum not in wheres]
+    return [
+        f"eq {r.eq}: erratum {r.erratum!r} matches no errata entry's `where`"
+        for r in rows
+        if r.erratum is not None and r.erratum not in wheres
+    ]
 
 
 def _resolve(dotted: str):
@@ -319,13 +365,22 @@ def evidence_tests(rows: list[Row]) -> dict[str, list[str]]:
     return out
 
 
-
 # ----------------------------------------------------------------------------------------------- tables
 def to_frame(rows: list[Row]):
     """The rows as a pandas DataFrame (evidence as a list)."""
     import pandas as pd
 
-    cols = ["chapter", "eq", "printed", "verdict", "correction", "reason", "evidence", "implemented_in", "erratum"]
+    cols = [
+        "chapter",
+        "eq",
+        "printed",
+        "verdict",
+        "correction",
+        "reason",
+        "evidence",
+        "implemented_in",
+        "erratum",
+    ]
     return pd.DataFrame([r.as_dict() for r in rows], columns=cols)
 
 
@@ -369,8 +424,10 @@ def _evidence_html(ev: str) -> str:
     m = NB_RE.match(ev)
     if m:
         name, anchor = m.groups()
-        return (f'<a href="{html.escape(name)}.html#{html.escape(anchor)}">{html.escape(name)}</a>'
-                f' <span style="color:#555">§&#8239;{html.escape(anchor)}</span>')
+        return (
+            f'<a href="{html.escape(name)}.html#{html.escape(anchor)}">{html.escape(name)}</a>'
+            f' <span style="color:#555">§&#8239;{html.escape(anchor)}</span>'
+        )
     path, func = ev.split("::")
     return f'<code title="{html.escape(ev)}">{html.escape(Path(path).stem)}::{html.escape(func)}</code>'
 
@@ -379,13 +436,20 @@ def html_table(rows: list[Row], caption: str = "") -> str:
     """One chapter's rows as an HTML table that wraps inside ~1280 px: equation, printed form (with the
     correction or the reason underneath), verdict label, evidence (notebook links, test ids) and the
     implementing function."""
-    colw = (("eq", "6%"), ("printed / correction", "34%"), ("verdict", "10%"), ("evidence", "30%"),
-            ("implemented in", "20%"))
+    colw = (
+        ("eq", "6%"),
+        ("printed / correction", "34%"),
+        ("verdict", "10%"),
+        ("evidence", "30%"),
+        ("implemented in", "20%"),
+    )
     out = [STYLE, '<table class="eq-ledger">']
     if caption:
         out.append(f"<caption>{html.escape(caption)}</caption>")
     out.append("<colgroup>" + "".join(f'<col style="width:{w}">' for _, w in colw) + "</colgroup>")
-    out.append("<thead><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h, _ in colw) + "</tr></thead><tbody>")
+    out.append(
+        "<thead><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h, _ in colw) + "</tr></thead><tbody>"
+    )
     for r in rows:
         label, colour = VERDICT_STYLE[r.verdict]
         note = ""
@@ -395,11 +459,15 @@ def html_table(rows: list[Row], caption: str = "") -> str:
             note = f'<br><span style="color:#6d4c41">{html.escape(r.reason)}</span>'
         if r.erratum:
             note += f'<br><span style="color:#555">errata: {html.escape(r.erratum)}</span>'
-        badge = (f'<span class="verdict" title="{html.escape(r.verdict)}" style="background:{colour}">'
-                 f"{html.escape(label)}</span>")
+        badge = (
+            f'<span class="verdict" title="{html.escape(r.verdict)}" style="background:{colour}">'
+            f"{html.escape(label)}</span>"
+        )
         ev = "<br>".join(_evidence_html(e) for e in r.evidence) or "&#8212;"
         impl = f"<code>{html.escape(r.implemented_in)}</code>" if r.implemented_in else "&#8212;"
-        out.append(f"<tr><td><b>{html.escape(r.eq)}</b></td><td>{html.escape(r.printed)}{note}</td>"
-                   f"<td>{badge}</td><td>{ev}</td><td>{impl}</td></tr>")
+        out.append(
+            f"<tr><td><b>{html.escape(r.eq)}</b></td><td>{html.escape(r.printed)}{note}</td>"
+            f"<td>{badge}</td><td>{ev}</td><td>{impl}</td></tr>"
+        )
     out.append("</tbody></table>")
     return "\n".join(out)
