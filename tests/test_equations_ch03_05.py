@@ -9,6 +9,8 @@ differs, so the erratum is a real one.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -30,7 +32,7 @@ from thesis_lib.cmac import (
 )
 from thesis_lib.rl import FuzzyQLearner, QLearner, RuleBase, TriangularPartition, boltzmann_probs
 from thesis_lib.robots.arm import THESIS_LINK_LENGTHS, PlanarArm, resolved_rate_step
-from thesis_lib.robots.arm_control import Rollout, cost_gradient
+from thesis_lib.robots.arm_control import Refinement, Rollout, cost_gradient, refine
 
 finite = st.floats(-5, 5, allow_nan=False, allow_infinity=False)
 
@@ -273,6 +275,25 @@ def test_eq4_32_4_34_memory_size_equals_a_brute_force_count(dims, n_layers, n0):
     assert (printed == touched) == (dims == 2)
 
 
+def test_eq4_33_round_to_nearest_is_the_rule_that_reproduces_table_4_1():
+    """Eq 4.33 corrected: of floor, ceil and round-to-nearest for N_c0 = (S_max − S_min)/S_c, only the last
+    gives both Table 4.1 memory sizes (434 for SIN on [0, 2π], 4940 for FSIN on [0, 1]²)."""
+    rows = [(0.0148, 15, 2 * np.pi, 1, 434), (0.00247, 41, 1.0, 2, 4940)]
+
+    def n_cells(rule, dq, nl, span, d):
+        n0 = rule(span / (dq * nl))
+        return n0**d + (n0 + 1) ** d * (nl - 1)
+
+    def nearest(v):
+        return math.floor(v + 0.5)
+
+    ok = {name: [n_cells(rule, *r[:4]) == r[4] for r in rows]
+          for name, rule in (("floor", math.floor), ("ceil", math.ceil), ("round", nearest))}
+    assert ok["round"] == [True, True]
+    assert not all(ok["floor"]) and not all(ok["ceil"])
+    assert [memory_size(dq, nl, 0.0, span, d) for dq, nl, span, d, _ in rows] == [434, 4940]
+
+
 def test_eq4_35_4_36_4_38_targets_and_the_sin_domain():
     """Eq 4.35: with Table 4.1's Δq = 0.0148 and N_l = 15 the printed domain [0, 1] gives 89 cells, [0, 2π]
     gives the reported 434, and sin only reaches [-1, 1] on the longer domain. Eqs 4.36/4.38: the
@@ -379,6 +400,24 @@ def test_eq4_46_gradient_equals_sympy():
         q0, dq = rng.uniform(-1, 1, 5), 0.05 * rng.normal(size=5)
         g, _, _ = cost_gradient(arm, q0, dq, np.array([0.6, 0.5]), 1.3, 0.2)
         assert np.allclose(g, np.array(grad(q0, dq), dtype=float), atol=1e-12)
+
+
+@pytest.mark.parametrize("gain", [1.5, 2.5])
+def test_eq4_47_unit_gradient_step_diverges_iff_alpha_smax2_plus_beta_above_2(gain):
+    """Eq 4.47 as printed (unit step): near the solution the error along the top singular direction of J is
+    multiplied by 1 − (α σ_max² + β) per iteration, so it grows iff α σ_max² + β > 2."""
+    arm = PlanarArm(THESIS_LINK_LENGTHS)
+    q = np.array([0.3, 0.4, 0.5, 0.2, 0.1])
+    J = arm.jacobian(q)
+    u, sv, _ = np.linalg.svd(J)
+    beta = 1e-6
+    alpha = (gain - beta) / sv[0] ** 2
+    target = arm.fk(q) + 1e-5 * u[:, 0]  # offset along the top singular direction
+    ref = Refinement(alpha=float(alpha), beta=beta, n_iter=6, method="gradient", step=1.0)
+    _, hist = refine(arm, q, np.zeros(5), target, ref, return_history=True)
+    ratio = hist[-1] / hist[0]
+    assert ratio == pytest.approx(abs(1 - gain) ** 6, rel=0.05)
+    assert (ratio > 1) == (gain > 2)
 
 
 @pytest.mark.parametrize("factor", [0.2, 0.9, 1.1])

@@ -224,6 +224,7 @@
   verdict: "erratum: corrected"
   correction: "N_c0 = round((S_max - S_min)/S_c), round half up"
   evidence:
+    - tests/test_equations_ch03_05.py::test_eq4_33_round_to_nearest_is_the_rule_that_reproduces_table_4_1
     - tests/test_equations_ch03_05.py::test_eq4_32_4_34_memory_size_equals_a_brute_force_count
     - tests/test_cmac_albus.py::test_memory_size_table_4_1
   implemented_in: thesis_lib.cmac.cell_geometry
@@ -335,6 +336,7 @@
   verdict: "erratum: corrected"
   correction: "Δθ_{k+1} = Δθ_k - η ∂U/∂Δθ with a step η (a unit step diverges when α σ_max(J)^2 + β > 2)"
   evidence:
+    - tests/test_equations_ch03_05.py::test_eq4_47_unit_gradient_step_diverges_iff_alpha_smax2_plus_beta_above_2
     - tests/test_arm_control.py::test_newton_refinement_reaches_target_and_gradient_descends
   implemented_in: thesis_lib.robots.arm_control.refine
   erratum: "eq 4.46 and eq 4.47"

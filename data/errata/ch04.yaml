@@ -47,7 +47,7 @@
   printed: "N_c^0 = S_min - S_max/S_c"
   problem: precedence and sign are garbled, and no rounding is given
   choice: "N_c0 = round((S_max - S_min)/S_c), round to nearest - the only simple rule that reproduces both rows of Table 4.1"
-  checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
+  checked_in: "ch04_fuzzy_cmac_hcfcmac.ipynb; tests/test_equations_ch03_05.py::test_eq4_33_round_to_nearest_is_the_rule_that_reproduces_table_4_1"
 - where: eq 4.34
   printed: "N_c = (N_c^0)^2 + (N_c^0 + 1)^2 (N_l - 1)"
   problem: a two-input formula, yet Table 4.1 applies it to the one-input SIN as well
@@ -57,7 +57,7 @@
   printed: "Sin function: [0,1] → [-1, 1]"
   problem: sin x on [0, 1] only reaches 0.84, and N_c = 434 needs a domain of length 2π (the stated [0, 1] gives 89)
   choice: SIN trained on [0, 2π]
-  checked_in: ch04_fuzzy_cmac_hcfcmac.ipynb
+  checked_in: "ch04_fuzzy_cmac_hcfcmac.ipynb; tests/test_equations_ch03_05.py::test_eq4_35_4_36_4_38_targets_and_the_sin_domain"
 - where: eq 4.37
   printed: "the modelling error called mean squared error ... E_square = sqrt(Σ(y^d - y)^2 / Σ(y^d)^2)"
   problem: the formula is a relative RMS error (a ratio of norms), not a mean squared error

@@ -20,6 +20,7 @@
   problem: the variable is written Δė but must be the joint increment Δθ (the gradient is that of U = α/2‖e‖² + β/2‖Δθ‖²); the step has no step size, and a unit step diverges when α σ_max(J)² + β > 2; α, β and the number of iterations are not given
   choice: "variable Δθ (SymPy check of the gradient); α = 1, β = 1e-6; 'gradient' variant with step 1/(α‖J‖² + β) as printed, default 'newton' variant Δθ ← Δθ − (αJᵀJ + βI)⁻¹∇U (same fixed point, 3 iterations)"
   checked_in: "ch04_arm_control.ipynb; tests/test_equations_ch03_05.py::test_eq4_46_gradient_equals_sympy;
+    tests/test_equations_ch03_05.py::test_eq4_47_unit_gradient_step_diverges_iff_alpha_smax2_plus_beta_above_2;
     tests/test_arm_control.py::test_newton_refinement_reaches_target_and_gradient_descends"
 - where: text after eq 4.48 (S and C abbreviations)
   printed: "S_1234 = sin(q1 + q1 + q3 + q4); C_12345 = cos(q1 + q2 + q3), with the C definitions repeated six times with wrong arguments"
