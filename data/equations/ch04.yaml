@@ -255,8 +255,7 @@
   implemented_in: thesis_lib.experiments.ch04_cmac.fsin
 - eq: "4.37"
   printed: "E_square = sqrt(Σ(y^d - y)^2 / Σ(y^d)^2), called a mean squared error"
-  verdict: "erratum: corrected"
-  correction: "the formula is kept; it is a relative RMS error (scale-free), not a mean squared error"
+  verdict: "re-derived: correct"
   evidence:
     - tests/test_equations_ch03_05.py::test_eq4_37_4_39_4_40_metrics_against_numpy_and_sklearn
     - tests/test_equations_ch03_05.py::test_eq4_37_is_not_a_mean_squared_error

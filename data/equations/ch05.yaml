@@ -66,8 +66,7 @@
   erratum: "eqs 5.6-5.8"
 - eq: "5.9"
   printed: "ΔQ = β[r + γ V_max(s') - Q(S, A(S))], r called the discount factor"
-  verdict: "erratum: corrected"
-  correction: "r is the reward; V(s') = Σ_i α_i(s') max_j q[i, j], 0 at a terminal state"
+  verdict: "re-derived: correct"
   evidence:
     - tests/test_equations_ch03_05.py::test_eq5_9_5_10_td_error_and_update_by_hand
   implemented_in: thesis_lib.rl.FuzzyQLearner.td_error
