@@ -37,15 +37,54 @@ from thesis_lib.robots.arm_control import Refinement, Rollout, cost_gradient, re
 finite = st.floats(-5, 5, allow_nan=False, allow_infinity=False)
 
 
+# ---------------------------------------------------------------------------------------------- construction
+# The cmac models are being turned into scikit-learn estimators (hyper-parameters in __init__, learned state
+# with a trailing underscore, partial_fit -> self). These helpers build the models and read their state
+# through whichever of the two public APIs is installed, so the checks below do not depend on the refactor.
+def _estimator_api(cls) -> bool:
+    return hasattr(cls, "initialize")
+
+
+def _albus(quant_step, n_layers, low, high, dims=1):
+    if _estimator_api(AlbusCMAC):
+        return AlbusCMAC(quant_step=quant_step, n_layers=n_layers, low=low, high=high).initialize(dims, 1)
+    return AlbusCMAC(quant_step, n_layers, low, high, dims=dims)
+
+
+def _fcmac(n_mf, low, high, dims=1, **kw):
+    if _estimator_api(FuzzyCMAC):
+        return FuzzyCMAC(n_mf=n_mf, low=low, high=high, **kw).initialize(dims, 1)
+    return FuzzyCMAC(n_mf, low, high, dims=dims, **kw)
+
+
+def _hc_uniform(n_clusters, low, high, **kw):
+    if _estimator_api(HCFCMAC):
+        return HCFCMAC(n_clusters=n_clusters, low=low, high=high, axes="uniform", **kw).initialize(1, 1)
+    return HCFCMAC.uniform(n_clusters, low, high, **kw)
+
+
+def _state(net, name):
+    """Learned state (memory, layout, centroids, centres, widths, consequents) under either API."""
+    return getattr(net, name + "_") if hasattr(net, name + "_") else getattr(net, name)
+
+
+def _partial_fit(net, x, y, lr):
+    """One online step with learning rate ``lr``; returns the errors before the step."""
+    if _estimator_api(type(net)):
+        net.set_params(lr=lr).partial_fit(x, y)
+        return np.atleast_1d(net.last_error_)
+    return net.partial_fit(x, y, lr=lr)
+
+
 # =============================================================================================== chapter 3
 @settings(max_examples=25, deadline=None)
 @given(st.integers(0, 10**6), st.integers(2, 6), st.integers(1, 2))
 def test_eq3_1_3_3_output_is_association_vector_times_weights(seed, n_layers, dims):
     """Eq 3.1/3.3: U = a(x)ᵀ W with a binary a(x) holding exactly one 1 per layer (3.3 erratum: not N_e)."""
     rng = np.random.default_rng(seed)
-    net = AlbusCMAC(0.1, n_layers, 0.0, 1.0, dims=dims)
-    W = rng.normal(size=net.memory.data.shape)
-    net.memory.data[:] = W
+    net = _albus(0.1, n_layers, 0.0, 1.0, dims=dims)
+    W = rng.normal(size=_state(net, "memory").data.shape)
+    _state(net, "memory").data[:] = W
     for x in rng.uniform(0, 1, (5, dims)):
         a = net.association_vector(x if dims > 1 else x[0])
         assert set(np.unique(a).tolist()) <= {0, 1} and a.sum() == n_layers
@@ -55,16 +94,16 @@ def test_eq3_1_3_3_output_is_association_vector_times_weights(seed, n_layers, di
 def test_eq3_2_lms_step_moves_output_by_beta_times_error():
     """Eq 3.2: each of the N active weights moves by βe/N, so the output moves by βe; other cells keep 0."""
     rng = np.random.default_rng(3)
-    net = AlbusCMAC(0.05, 5, 0.0, 1.0)
-    net.memory.data[:] = rng.normal(size=net.memory.data.shape)
-    before = net.memory.data.copy()
+    net = _albus(0.05, 5, 0.0, 1.0)
+    _state(net, "memory").data[:] = rng.normal(size=_state(net, "memory").data.shape)
+    before = _state(net, "memory").data.copy()
     x, target, beta = 0.37, 1.5, 0.3
     u0 = float(net.association_vector(x) @ before[:, 0])
-    e = net.partial_fit(x, target, lr=beta)[0]
+    e = _partial_fit(net, np.array([x]), np.array([target]), beta)[0]
     assert e == pytest.approx(target - u0)
     a = net.association_vector(x).astype(bool)
-    assert np.allclose(net.memory.data[a, 0] - before[a, 0], beta * e / 5)
-    assert np.array_equal(net.memory.data[~a], before[~a])
+    assert np.allclose(_state(net, "memory").data[a, 0] - before[a, 0], beta * e / 5)
+    assert np.array_equal(_state(net, "memory").data[~a], before[~a])
     assert net.predict(np.array([x]))[0] == pytest.approx(u0 + beta * e)
 
 
@@ -106,12 +145,12 @@ def _hand_alpha(x, centres, widths):
 def test_eq4_2_4_3_fcmac_output_with_constant_consequents():
     """Eqs 4.2-4.3: φ = Πμ / ΣΠμ and y = Σ w φ for a two-input FCMAC with constant consequents (a_ij = 0)."""
     rng = np.random.default_rng(0)
-    net = FuzzyCMAC([4, 3], low=[-1.0, 0.0], high=[1.0, 2.0])
-    w = rng.normal(size=net.n_cells)
-    net.consequents[:] = 0.0
-    net.consequents[:, 0, 0] = w
+    net = _fcmac([4, 3], [-1.0, 0.0], [1.0, 2.0], dims=2)
+    w = rng.normal(size=_state(net, "centres").shape[0])
+    _state(net, "consequents")[:] = 0.0
+    _state(net, "consequents")[:, 0, 0] = w
     for x in rng.uniform([-1, 0], [1, 2], (6, 2)):
-        mu = _hand_alpha(x, net.centres, net.widths)
+        mu = _hand_alpha(x, _state(net, "centres"), _state(net, "widths"))
         phi = mu / mu.sum()
         assert np.allclose(net.normalised_activations(x.reshape(1, -1))[0], phi, atol=1e-12)
         assert net.predict(x.reshape(1, -1))[0] == pytest.approx(float(phi @ w), abs=1e-12)
@@ -120,11 +159,11 @@ def test_eq4_2_4_3_fcmac_output_with_constant_consequents():
 def test_eq4_4_4_5_receptive_field_bracket():
     """Eqs 4.4-4.5: the library's field is exp(-((x - m)/σ)²); the printed exp(-(x - m/σ)²) is a different
     function (equal only where m/σ = m, i.e. σ = 1 or m = 0)."""
-    net = FuzzyCMAC(5, 0.0, 4.0, lr_rf=0.0, width=0.7)
+    net = _fcmac(5, 0.0, 4.0, lr_rf=0.0, width=0.7)
     x = np.array([1.3])
-    mu = _hand_alpha(x, net.centres, net.widths)
+    mu = _hand_alpha(x, _state(net, "centres"), _state(net, "widths"))
     assert np.allclose(net.normalised_activations(x.reshape(1, -1))[0], mu / mu.sum(), atol=1e-12)
-    printed = np.exp(-((x[0] - net.centres[:, 0] / net.widths[:, 0]) ** 2))
+    printed = np.exp(-((x[0] - _state(net, "centres")[:, 0] / _state(net, "widths")[:, 0]) ** 2))
     assert not np.allclose(printed / printed.sum(), mu / mu.sum(), atol=1e-3)
 
 
@@ -133,13 +172,13 @@ def test_eq4_4_4_5_receptive_field_bracket():
 def test_eq4_6_4_7_tsk_output_by_hand(seed):
     """Eqs 4.6-4.7: y = Σ α_j (a_0j + Σ_i a_ij x_i) / Σ α_j, computed with explicit loops."""
     rng = np.random.default_rng(seed)
-    net = FuzzyCMAC([3, 4], low=-1.0, high=1.0, dims=2, width=float(rng.uniform(0.5, 2.0)))
-    net.consequents[:] = rng.normal(size=net.consequents.shape)
+    net = _fcmac([3, 4], -1.0, 1.0, dims=2, width=float(rng.uniform(0.5, 2.0)))
+    _state(net, "consequents")[:] = rng.normal(size=_state(net, "consequents").shape)
     x = rng.uniform(-1, 1, 2)
-    alpha = _hand_alpha(x, net.centres, net.widths)
+    alpha = _hand_alpha(x, _state(net, "centres"), _state(net, "widths"))
     num = sum(
-        alpha[j] * (net.consequents[j, 0, 0] + sum(net.consequents[j, 1 + i, 0] * x[i] for i in range(2)))
-        for j in range(net.n_cells)
+        alpha[j] * (_state(net, "consequents")[j, 0, 0] + sum(_state(net, "consequents")[j, 1 + i, 0] * x[i] for i in range(2)))
+        for j in range(_state(net, "centres").shape[0])
     )
     assert net.predict(x.reshape(1, -1))[0] == pytest.approx(num / alpha.sum(), rel=1e-10, abs=1e-12)
 
@@ -176,16 +215,16 @@ def test_eq4_20_4_25_hcfcmac_gradients_equal_sympy(seed):
     HCFCMAC.gradients for every stored number of every active cell; the printed 4.21 (no square in the
     denominator) does not."""
     rng = np.random.default_rng(seed)
-    net = HCFCMAC.uniform(6, 0.0, 1.0, neighbourhood=0.5, lr_rf=0.05)
-    L = net.layout
-    n = net.memory.data.shape[0]
-    net.memory.data[:, L["w_m"]] = rng.normal(size=(n, 1))
-    net.memory.data[:, L["w_sigma"]] = rng.uniform(0.5, 2.0, (n, 1))
-    net.memory.data[:, L["centre"]] += rng.normal(scale=0.02, size=(n, 1))
-    net.memory.data[:, L["width"]] *= rng.uniform(0.7, 1.4, (n, 1))
+    net = _hc_uniform(6, 0.0, 1.0, neighbourhood=0.5, lr_rf=0.05)
+    L = _state(net, "layout")
+    n = _state(net, "memory").data.shape[0]
+    _state(net, "memory").data[:, L["w_m"]] = rng.normal(size=(n, 1))
+    _state(net, "memory").data[:, L["w_sigma"]] = rng.uniform(0.5, 2.0, (n, 1))
+    _state(net, "memory").data[:, L["centre"]] += rng.normal(scale=0.02, size=(n, 1))
+    _state(net, "memory").data[:, L["width"]] *= rng.uniform(0.7, 1.4, (n, 1))
     x, yd = float(rng.uniform(0.1, 0.9)), float(rng.normal())
     ids, G = net.gradients(np.array([[x]]), np.array([yd]))
-    rows = net.memory.read(ids)
+    rows = _state(net, "memory").read(ids)
     assert len(ids) >= 2
     G_sym, y_sym = _sympy_hcfcmac_gradient(x, yd, rows, L)
     assert net.predict(np.array([[x]]))[0] == pytest.approx(y_sym, rel=1e-10, abs=1e-12)
@@ -204,16 +243,16 @@ def test_eq4_20_4_25_hcfcmac_gradients_equal_sympy(seed):
 def test_eq4_22_and_4_20_online_step_is_lr_times_error_times_q():
     """Eqs 4.18/4.20/4.22: one online step changes w^m_j by L_r E_r q_j, E_r = y_d - y measured before."""
     rng = np.random.default_rng(5)
-    net = HCFCMAC.uniform(5, 0.0, 1.0, neighbourhood=0.6)
-    L = net.layout
-    net.memory.data[:, L["w_m"]] = rng.normal(size=(net.memory.data.shape[0], 1))
+    net = _hc_uniform(5, 0.0, 1.0, neighbourhood=0.6)
+    L = _state(net, "layout")
+    _state(net, "memory").data[:, L["w_m"]] = rng.normal(size=(_state(net, "memory").data.shape[0], 1))
     x, yd, lr = np.array([[0.42]]), 0.8, 0.3
     y0 = net.predict(x)[0]
     ids, q = net.activation_weights(x)
-    before = net.memory.data[:, L["w_m"].start].copy()
-    err = net.partial_fit(x, np.array([yd]), lr=lr)[0]
+    before = _state(net, "memory").data[:, L["w_m"].start].copy()
+    err = _partial_fit(net, x, np.array([yd]), lr)[0]
     assert err == pytest.approx(yd - y0)
-    change = net.memory.data[:, L["w_m"].start] - before
+    change = _state(net, "memory").data[:, L["w_m"].start] - before
     expected = np.zeros_like(change)
     np.add.at(expected, ids[0], lr * err * q[0])
     assert np.allclose(change, expected, atol=1e-12)
@@ -223,21 +262,21 @@ def test_eq4_26_4_28_winner_only_lookup_and_4_31_neighbourhood_mean():
     """Special cases of the one output model: with only the winner active, Y = Z_X̄ (4.26) and
     ΔZ = τ E_r (4.27-4.28, τ = L_r); with flat fields and w^σ = 1, y = mean of the activated cells (4.31)."""
     rng = np.random.default_rng(7)
-    lookup = HCFCMAC.uniform(8, 0.0, 1.0, neighbourhood=1e-6)
-    L = lookup.layout
-    lookup.memory.data[:, L["w_m"]] = rng.normal(size=(8, 1))
+    lookup = _hc_uniform(8, 0.0, 1.0, neighbourhood=1e-6)
+    L = _state(lookup, "layout")
+    _state(lookup, "memory").data[:, L["w_m"]] = rng.normal(size=(8, 1))
     x = np.array([[0.55]])
     ids, mask = lookup.active(x)
     assert mask.sum() == 1
     win = int(lookup.quantize(x)[0, 0])
-    Z = lookup.memory.data[win, L["w_m"].start]
+    Z = _state(lookup, "memory").data[win, L["w_m"].start]
     assert lookup.predict(x)[0] == pytest.approx(Z)
-    err = lookup.partial_fit(x, np.array([Z + 1.0]), lr=0.1)[0]
+    err = _partial_fit(lookup, x, np.array([Z + 1.0]), 0.1)[0]
     assert err == pytest.approx(1.0)
-    assert lookup.memory.data[win, L["w_m"].start] == pytest.approx(Z + 0.1 * 1.0)
-    flat = HCFCMAC.uniform(10, 0.0, 1.0, neighbourhood=0.35, width=1e6)
+    assert _state(lookup, "memory").data[win, L["w_m"].start] == pytest.approx(Z + 0.1 * 1.0)
+    flat = _hc_uniform(10, 0.0, 1.0, neighbourhood=0.35, width=1e6)
     M = rng.normal(size=10)
-    flat.memory.data[:, flat.layout["w_m"]] = M[:, None]
+    _state(flat, "memory").data[:, _state(flat, "layout")["w_m"]] = M[:, None]
     for xv in (0.12, 0.5, 0.93):
         ids, mask = flat.active(np.array([[xv]]))
         assert mask.sum() >= 2
@@ -249,9 +288,9 @@ def test_eq4_26_4_28_winner_only_lookup_and_4_31_neighbourhood_mean():
 def test_eq4_29_4_30_active_cells_are_the_centroids_in_the_box(x, N, m_hat):
     """Eqs 4.29-4.30: the active cells are the cells whose centroid lies in [x - 0.5 N D, x + 0.5 N D]
     (D = domain width), plus the winner cell of eq 4.16."""
-    net = HCFCMAC.uniform(m_hat, 0.0, 1.0, neighbourhood=N)
+    net = _hc_uniform(m_hat, 0.0, 1.0, neighbourhood=N)
     LB, RB = x - 0.5 * N * 1.0, x + 0.5 * N * 1.0
-    c = net.centroids[0]
+    c = _state(net, "centroids")[0]
     ids, mask = net.active(np.array([[x]]))
     got = set(ids[0][mask[0]].tolist())
     expected = {j for j in range(m_hat) if LB <= c[j] <= RB} | {int(net.quantize(np.array([[x]]))[0, 0])}
@@ -265,7 +304,7 @@ def test_eq4_32_4_34_memory_size_equals_a_brute_force_count(dims, n_layers, n0):
     (range = N_c0 · S_c exactly, S_c = Δq N_l)."""
     dq = 0.125
     high = n0 * dq * n_layers
-    net = AlbusCMAC(dq, n_layers, 0.0, high, dims=dims)
+    net = _albus(dq, n_layers, 0.0, high, dims=dims)
     axis = np.arange(0, n0 * n_layers) * dq + dq / 2  # one point per quantisation level
     grid = np.stack(np.meshgrid(*([axis] * dims), indexing="ij"), -1).reshape(-1, dims)
     touched = np.unique(net.active_cells(grid).ravel()).size
@@ -425,18 +464,18 @@ def test_sec4_1_one_wm_step_scales_the_error_by_one_minus_lr_sum_q2(factor):
     """The learning-rate bound of the errata (§4.1, C21): a w^m gradient step at x (HCFCMAC.gradients)
     leaves the error E_r (1 − L_r Σ q_j²) there, so it contracts iff 0 < L_r < 2/Σ q_j²."""
     rng = np.random.default_rng(9)
-    net = HCFCMAC.uniform(7, 0.0, 1.0, neighbourhood=0.5)
-    L = net.layout
-    net.memory.data[:, L["w_m"]] = rng.normal(size=(7, 1))
-    net.memory.data[:, L["w_sigma"]] = rng.uniform(0.5, 2.0, (7, 1))
+    net = _hc_uniform(7, 0.0, 1.0, neighbourhood=0.5)
+    L = _state(net, "layout")
+    _state(net, "memory").data[:, L["w_m"]] = rng.normal(size=(7, 1))
+    _state(net, "memory").data[:, L["w_sigma"]] = rng.uniform(0.5, 2.0, (7, 1))
     x, yd = np.array([[0.61]]), 1.2
     _, q = net.activation_weights(x)
     s2 = float(np.sum(q**2))
     lr = factor * 2 / s2
     e0 = yd - net.predict(x)[0]
     ids, G = net.gradients(x, np.array([yd]))
-    rows = net.memory.rows(ids)
-    net.memory.data[rows, L["w_m"].start] -= lr * G[:, L["w_m"].start]
+    rows = _state(net, "memory").rows(ids)
+    _state(net, "memory").data[rows, L["w_m"].start] -= lr * G[:, L["w_m"].start]
     e1 = yd - net.predict(x)[0]
     assert e1 == pytest.approx(e0 * (1 - lr * s2), rel=1e-9)
     assert (abs(e1) < abs(e0)) == (factor < 1)
