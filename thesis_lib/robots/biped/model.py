@@ -1,0 +1,297 @@
+"""Numerical five-link biped: fast functions generated from the SymPy derivation, and simulation.
+
+``FiveLinkBiped(params)`` evaluates M(θ), C(θ, θ̇), G(θ), the energies and the joint/COM points of
+:mod:`thesis_lib.robots.biped.derivation` through ``sympy.lambdify(..., cse=True)``. The functions are
+generated on first use and cached per model variant (``functools.lru_cache``), so importing this module
+does not run SymPy. Single support only: the stance foot is pinned at the origin (``model="pinned"``,
+the default); ``model="fixed_trunk"`` gives the torso-anchored model that the printed equations describe.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Any
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from thesis_lib.robots.biped.params import BipedParams
+
+POINT_NAMES = ("stance_foot", "stance_knee", "hip", "torso_com", "swing_knee", "swing_foot",
+               "com_A", "com_B", "com_C", "com_D", "com_E")
+
+#: eq 6.47 as a constant matrix, q = P θ with q = (γ_L, β_L, φ, β_R, γ_R)
+P = np.array([[1, -1, 0, 0, 0], [0, -1, 1, 0, 0], [0, 0, 1, 0, 0], [0, 0, 1, 1, 0], [0, 0, 0, 1, -1]],
+             dtype=float)
+#: eq 6.48, θ = T q, T = P⁻¹ = ∂θ/∂q
+T = np.array([[1, -1, 1, 0, 0], [0, -1, 1, 0, 0], [0, 0, 1, 0, 0], [0, 0, -1, 1, 0], [0, 0, -1, 1, -1]],
+             dtype=float)
+
+
+class SimulationError(RuntimeError):
+    """Integration produced a non-finite state (or the solver failed)."""
+
+
+@dataclass(frozen=True)
+class _Funcs:
+    M: Callable
+    C: Callable
+    G: Callable
+    MH: Callable  # (M, C θ̇ + G) in one call, for the integrator
+    K: Callable
+    V: Callable
+    points: Callable
+
+
+@cache
+def generated(model: str = "pinned", cse: bool = True) -> _Funcs:
+    """Lambdified NumPy functions of the derivation of ``model`` (arguments: θ, θ̇, parameter vector)."""
+    import sympy as sp
+
+    from thesis_lib.robots.biped import derivation as d
+
+    der = d.derive(model)
+    args = [d.TH, d.DTH, d.PARAMS]
+
+    def lam(expr):
+        return sp.lambdify(args, expr, "numpy", cse=cse)
+
+    h = der.C * sp.Matrix(d.DTH) + der.G
+    pts = sp.Matrix.hstack(*[der.points[n] for n in POINT_NAMES])
+    return _Funcs(M=lam(der.M), C=lam(der.C), G=lam(der.G), MH=lam([der.M, h]), K=lam(der.kinetic),
+                  V=lam(der.potential), points=lam(pts))
+
+
+def _vec(name: str, x: Any, n: int = 5) -> np.ndarray:
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be an array of {n} real numbers") from exc
+    if a.shape != (n,):
+        raise ValueError(f"{name} must have shape ({n},), got {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite, got {a}")
+    return a
+
+
+# ---------------------------------------------------------------------------------------------- events
+@dataclass
+class Touchdown:
+    """Swing foot reaches the ground (y = ``ground``) from above, armed once it has risen ``liftoff`` above it."""
+
+    liftoff: float = 0.005
+    ground: float = 0.0
+    name: str = "touchdown"
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.liftoff) and self.liftoff > 0):
+            raise ValueError(f"liftoff must be a finite height > 0 m, got {self.liftoff!r}")
+
+    def make(self, robot: FiveLinkBiped) -> Callable:
+        armed = [False]
+
+        def ev(t, y):
+            h = robot.points(y[:5])["swing_foot"][1] - self.ground
+            if not armed[0]:
+                if h > self.liftoff:
+                    armed[0] = True
+                return max(h, self.liftoff)  # positive while disarmed: no crossing can be reported
+            return h
+
+        ev.terminal = True
+        ev.direction = -1
+        return ev
+
+
+@dataclass
+class Obstacle:
+    """Axis-aligned rectangle [x0 + v t, x0 + v t + length] × [bottom, bottom + height] (m, m/s).
+
+    The event fires when any of the swing-leg sample points (hip→knee and knee→foot, ``n_samples`` per
+    segment including the knee and the foot) enters the rectangle. A rectangle thinner than the sample
+    spacing could slip between samples; raise ``n_samples`` for thin obstacles.
+    """
+
+    x0: float
+    length: float
+    height: float
+    bottom: float = 0.0
+    v: float = 0.0
+    n_samples: int = 6
+    name: str = "obstacle"
+
+    def __post_init__(self) -> None:
+        for k in ("x0", "bottom", "v"):
+            if not math.isfinite(getattr(self, k)):
+                raise ValueError(f"{k} must be finite, got {getattr(self, k)!r}")
+        for k in ("length", "height"):
+            v = getattr(self, k)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"{k} must be a finite size > 0 m, got {v!r}")
+        if not (isinstance(self.n_samples, int) and self.n_samples >= 2):
+            raise ValueError(f"n_samples must be an integer >= 2, got {self.n_samples!r}")
+
+    def box(self, t: float) -> tuple[float, float, float, float]:
+        xl = self.x0 + self.v * t
+        return xl, xl + self.length, self.bottom, self.bottom + self.height
+
+    def depth(self, t: float, pts: np.ndarray) -> float:
+        """max over sample points of −(signed L∞ distance): > 0 outside, < 0 when a point is inside."""
+        xl, xh, yl, yh = self.box(t)
+        out = np.maximum.reduce([xl - pts[:, 0], pts[:, 0] - xh, yl - pts[:, 1], pts[:, 1] - yh])
+        return float(out.min())
+
+    def make(self, robot: FiveLinkBiped) -> Callable:
+        s = np.linspace(0.0, 1.0, self.n_samples)[:, None]
+
+        def ev(t, y):
+            p = robot.points(y[:5])
+            thigh = p["hip"] + s * (p["swing_knee"] - p["hip"])
+            shank = p["swing_knee"] + s * (p["swing_foot"] - p["swing_knee"])
+            return self.depth(t, np.vstack([thigh[1:], shank[1:]]))
+
+        ev.terminal = True
+        ev.direction = -1
+        return ev
+
+
+@dataclass
+class Trajectory:
+    t: np.ndarray
+    theta: np.ndarray  # (n, 5)
+    dtheta: np.ndarray  # (n, 5)
+    event: str | None = None
+    t_event: float | None = None
+    sol: Any = field(default=None, repr=False)
+
+
+# ---------------------------------------------------------------------------------------------- model
+class FiveLinkBiped:
+    """Five-link planar biped in single support (stance foot pinned) with absolute angles θ (see derivation)."""
+
+    def __init__(self, params: BipedParams | None = None, model: str = "pinned") -> None:
+        from thesis_lib.robots.biped.derivation import MODELS, param_vector
+
+        if params is None:
+            params = BipedParams.rabbit()
+        if not isinstance(params, BipedParams):
+            raise TypeError(f"params must be a BipedParams, got {type(params).__name__}")
+        if model not in MODELS:
+            raise ValueError(f"model must be one of {MODELS}, got {model!r}")
+        self.params = params
+        self.model = model
+        self._p = np.array(param_vector(params), dtype=float)
+        self._f = generated(model)
+
+    # kinematics -----------------------------------------------------------------------------------
+    def points(self, theta: Sequence[float]) -> dict[str, np.ndarray]:
+        """Joint positions and link COMs (x, y) in metres: names in :data:`POINT_NAMES`."""
+        th = _vec("theta", theta)
+        a = np.asarray(self._f.points(th, th, self._p), dtype=float)
+        return {n: a[:, k] for k, n in enumerate(POINT_NAMES)}
+
+    # dynamics ---------------------------------------------------------------------------------------
+    def mass_matrix(self, theta: Sequence[float]) -> np.ndarray:
+        th = _vec("theta", theta)
+        return np.asarray(self._f.M(th, th, self._p), dtype=float)
+
+    def coriolis(self, theta: Sequence[float], dtheta: Sequence[float]) -> np.ndarray:
+        """The Coriolis/centrifugal matrix C(θ, θ̇) (Christoffel form): C θ̇ is the velocity torque."""
+        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
+        return np.asarray(self._f.C(th, dth, self._p), dtype=float)
+
+    def gravity(self, theta: Sequence[float]) -> np.ndarray:
+        th = _vec("theta", theta)
+        return np.asarray(self._f.G(th, th, self._p), dtype=float).reshape(5)
+
+    def bias(self, theta: Sequence[float], dtheta: Sequence[float]) -> np.ndarray:
+        """C(θ, θ̇) θ̇ + G(θ)."""
+        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
+        return np.asarray(self._f.MH(th, dth, self._p)[1], dtype=float).reshape(5)
+
+    def energy(self, theta: Sequence[float], dtheta: Sequence[float]) -> tuple[float, float, float]:
+        """(kinetic, potential, total) in J; potential energy zero at y = 0 (the stance foot)."""
+        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
+        k = float(self._f.K(th, dth, self._p))
+        v = float(self._f.V(th, dth, self._p))
+        return k, v, k + v
+
+    def forward_dynamics(self, theta, dtheta, tau=None) -> np.ndarray:
+        """θ̈ = M⁻¹(τ − C θ̇ − G); ``tau`` generalised torques conjugate to θ (None = zero)."""
+        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
+        tau = np.zeros(5) if tau is None else _vec("tau", tau)
+        M, h = self._f.MH(th, dth, self._p)
+        return np.linalg.solve(np.asarray(M, dtype=float), tau - np.asarray(h, dtype=float).reshape(5))
+
+    # relative angles (eqs 6.47–6.63) ----------------------------------------------------------------
+    @staticmethod
+    def to_relative(theta) -> np.ndarray:
+        return P @ _vec("theta", theta)
+
+    @staticmethod
+    def from_relative(q) -> np.ndarray:
+        return T @ _vec("q", q)
+
+    def mass_matrix_relative(self, q) -> np.ndarray:
+        """D_q(q) = Tᵀ M(T q) T."""
+        return T.T @ self.mass_matrix(self.from_relative(q)) @ T
+
+    def bias_relative(self, q, dq) -> np.ndarray:
+        """h_q + G_q = Tᵀ (C θ̇ + G) at θ = T q, θ̇ = T q̇."""
+        return T.T @ self.bias(self.from_relative(q), self.from_relative(dq))
+
+    # simulation ---------------------------------------------------------------------------------------
+    def simulate(self, theta0, dtheta0, t_span, torque: Callable | None = None,
+                 events: Sequence[Touchdown | Obstacle] = (), **options: Any) -> Trajectory:
+        """Integrate M θ̈ + C θ̇ + G = τ(t, θ, θ̇) with ``scipy.integrate.solve_ivp``.
+
+        ``events``: :class:`Touchdown` / :class:`Obstacle` instances (terminal). ``options`` go to
+        ``solve_ivp`` (defaults: DOP853, rtol 1e-9, atol 1e-10, dense output off).
+        """
+        th0, dth0 = _vec("theta0", theta0), _vec("dtheta0", dtheta0)
+        try:
+            t0, t1 = (float(x) for x in t_span)
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"t_span must be a pair (t0, t1) of numbers, got {t_span!r}") from exc
+        if not (math.isfinite(t0) and math.isfinite(t1) and t1 > t0):
+            raise ValueError(f"t_span must be finite with t1 > t0, got {t_span!r}")
+        if torque is not None and not callable(torque):
+            raise TypeError("torque must be a callable torque(t, theta, dtheta) -> (5,) or None")
+        evs = []
+        for e in events:
+            if not isinstance(e, (Touchdown, Obstacle)):
+                raise TypeError(f"events must be Touchdown/Obstacle instances, got {type(e).__name__}")
+            evs.append(e.make(self))
+        MH, p = self._f.MH, self._p
+
+        def rhs(t, y):
+            if not np.all(np.isfinite(y)):
+                raise SimulationError(f"non-finite state at t = {t:.6g} s: {y}")
+            th, dth = y[:5], y[5:]
+            M, h = MH(th, dth, p)
+            f = -np.asarray(h, dtype=float).reshape(5)
+            if torque is not None:
+                tau = np.asarray(torque(t, th, dth), dtype=float)
+                if tau.shape != (5,) or not np.all(np.isfinite(tau)):
+                    raise SimulationError(f"torque at t = {t:.6g} s must be 5 finite numbers, got {tau}")
+                f = f + tau
+            return np.concatenate([dth, np.linalg.solve(np.asarray(M, dtype=float), f)])
+
+        opts = {"method": "DOP853", "rtol": 1e-9, "atol": 1e-10}
+        opts.update(options)
+        sol = solve_ivp(rhs, (t0, t1), np.concatenate([th0, dth0]), events=evs or None, **opts)
+        if sol.status == -1:
+            raise SimulationError(f"integration failed at t = {sol.t[-1]:.6g} s: {sol.message}")
+        if not np.all(np.isfinite(sol.y)):
+            bad = int(np.argmax(~np.all(np.isfinite(sol.y), axis=0)))
+            raise SimulationError(f"non-finite state at t = {sol.t[bad]:.6g} s")
+        event = t_event = None
+        if sol.status == 1:
+            for e, te in zip(events, sol.t_events, strict=True):
+                if len(te):
+                    event, t_event = e.name, float(te[0])
+                    break
+        return Trajectory(sol.t, sol.y[:5].T.copy(), sol.y[5:].T.copy(), event, t_event, sol)
