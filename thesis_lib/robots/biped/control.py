@@ -1,0 +1,99 @@
+"""Joint tracking for the single-support biped: computed torque (feedback linearisation).
+
+The thesis leaves the low-level controller open ("some control method", inventory C16). We use the
+textbook computed-torque law in absolute angles θ,
+
+    τ = M(θ) (θ̈_ref + K_d ė + K_p e) + C(θ, θ̇) θ̇ + G(θ),    e = θ_ref − θ,
+
+which turns the closed loop into five decoupled linear systems ë + K_d ė + K_p e = 0 (exactly, when the
+model is exact). Gains: K_p = ω_n², K_d = 2 ζ ω_n with ω_n = 20 rad/s, ζ = 1 (critically damped) by
+default. τ are generalised torques conjugate to θ; the joint torques of eq 6.51 are M_q = Tᵀ τ. Like the
+thesis's five torques (6.17) this assumes the stance ankle is actuated too (full actuation).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+from scipy.linalg import expm
+
+from thesis_lib.robots.biped.model import FiveLinkBiped
+
+OMEGA_N = 20.0  # rad/s
+ZETA = 1.0
+
+
+@dataclass(frozen=True)
+class JointReference:
+    """θ_ref(t) with its first two derivatives (callables t -> (5,) arrays)."""
+
+    pos: Callable[[float], np.ndarray]
+    vel: Callable[[float], np.ndarray]
+    acc: Callable[[float], np.ndarray]
+
+    def __post_init__(self) -> None:
+        for k in ("pos", "vel", "acc"):
+            if not callable(getattr(self, k)):
+                raise TypeError(f"{k} must be a callable t -> array of 5 angles")
+
+    @classmethod
+    def from_samples(cls, t, theta, bc_type: str = "natural") -> JointReference:
+        """Cubic-spline reference through samples ``theta`` (n, 5) at times ``t`` (n,)."""
+        t = np.asarray(t, dtype=float)
+        th = np.asarray(theta, dtype=float)
+        if t.ndim != 1 or th.shape != (len(t), 5):
+            raise ValueError(f"theta must have shape (len(t), 5) = ({len(t)}, 5), got {th.shape}")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(th))):
+            raise ValueError("t and theta must be finite")
+        s = CubicSpline(t, th, axis=0, bc_type=bc_type)
+        d1, d2 = s.derivative(1), s.derivative(2)
+        return cls(pos=s, vel=d1, acc=d2)
+
+    @classmethod
+    def constant(cls, theta) -> JointReference:
+        th = np.asarray(theta, dtype=float)
+        z = np.zeros(5)
+        return cls(pos=lambda t: th, vel=lambda t: z, acc=lambda t: z)
+
+
+class ComputedTorque:
+    """τ(t, θ, θ̇) of the computed-torque law for ``robot`` tracking ``reference``."""
+
+    def __init__(self, robot: FiveLinkBiped, reference: JointReference, omega_n: float = OMEGA_N,
+                 zeta: float = ZETA) -> None:
+        if not isinstance(robot, FiveLinkBiped):
+            raise TypeError(f"robot must be a FiveLinkBiped, got {type(robot).__name__}")
+        if not isinstance(reference, JointReference):
+            raise TypeError(f"reference must be a JointReference, got {type(reference).__name__}")
+        for name, v in (("omega_n", omega_n), ("zeta", zeta)):
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+        self.robot, self.reference = robot, reference
+        self.omega_n, self.zeta = float(omega_n), float(zeta)
+        self.Kp = self.omega_n**2
+        self.Kd = 2.0 * self.zeta * self.omega_n
+
+    def __call__(self, t: float, theta: np.ndarray, dtheta: np.ndarray) -> np.ndarray:
+        r = self.reference
+        e = np.asarray(r.pos(t)) - theta
+        de = np.asarray(r.vel(t)) - dtheta
+        v = np.asarray(r.acc(t)) + self.Kd * de + self.Kp * e
+        return self.robot.mass_matrix(theta) @ v + self.robot.bias(theta, dtheta)
+
+    def predicted_error(self, t, e0, de0) -> np.ndarray:
+        """Error e(t) (len(t), 5) of the ideal closed loop ë + K_d ė + K_p e = 0 from (e0, ė0)."""
+        A = np.array([[0.0, 1.0], [-self.Kp, -self.Kd]])
+        e0, de0 = np.asarray(e0, dtype=float), np.asarray(de0, dtype=float)
+        out = []
+        for tk in np.atleast_1d(np.asarray(t, dtype=float)):
+            Phi = expm(A * tk)
+            out.append(Phi[0, 0] * e0 + Phi[0, 1] * de0)
+        return np.array(out)
+
+    def track(self, theta0, dtheta0, t_span, **options):
+        """Simulate the closed loop (``FiveLinkBiped.simulate`` with this controller as the torque)."""
+        return self.robot.simulate(theta0, dtheta0, t_span, torque=self, **options)
