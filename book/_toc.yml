@@ -13,7 +13,9 @@ parts:
         sections:
           - file: ch04_arm_control
       - file: ch05_footstep_planning
-      - file: ch06_biped_model
+      - file: ch06_biped_dynamics
+        sections:
+          - file: ch06_biped_control
       - file: ch07_conclusions
   - caption: Appendices
     chapters:

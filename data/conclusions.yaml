@@ -45,7 +45,7 @@ conclusions:
       maximum step height) lets the biped step over obstacles; claimed advantages are short computing time and
       validity for static and moving, predictable and unpredictable obstacles.
     evidence: ["fig5.12.*", "fig5.13.*", "fig5.14.*", "tab5.1.*", "tab5.2.*", "sec5.*", "tab6.1.*"]
-    notebooks: [ch05_footstep_planning, ch06_biped_model]
+    notebooks: [ch05_footstep_planning, ch06_biped_control]
     note: "The computing-time claim has no number in the thesis; it needs an explicit benchmark (inventory §3 item 10)."
   - id: c4.biped_model
     where: "§7.1 point 4"
@@ -53,8 +53,8 @@ conclusions:
       A five-link sagittal model has enough degrees of freedom to describe walking while keeping the
       equations manageable; its kinematics and single-support Lagrangian dynamics are derived.
     evidence: []
-    notebooks: [ch06_biped_model]
-    note: "A derivation, not a result: it is checked by re-deriving the equations symbolically in ch06_biped_model (see data/errata/ch06.yaml), not by registry rows."
+    notebooks: [ch06_biped_dynamics]
+    note: "A derivation, not a result: it is checked by re-deriving the equations symbolically (thesis_lib.robots.biped.derivation, compared entry by entry in thesis_lib.robots.biped.printed and tests/test_biped_printed.py; see data/errata/ch06.yaml and ch06_biped_dynamics), not by registry rows."
   - id: c5.two_level_control
     where: "§7.1 point 5"
     text: >-
@@ -62,7 +62,7 @@ conclusions:
       generates foot trajectories and joint angles, the low level uses HCFCMAC to learn the predicted swing
       trajectory and track it; this is shown for a footless robot in the sagittal plane.
     evidence: ["fig6.15.*", "fig6.16.*", "fig6.17.*", "fig6.18.*", "fig6.22.*", "tab6.3.*", "fig6.24.*", "fig6.25.*", "fig6.26.*", "fig6.30a.*", "fig6.30b.*"]
-    notebooks: [ch06_biped_model]
+    notebooks: [ch06_biped_control]
   - id: c6.sofql_computing_time
     where: "§7.1, closing paragraph"
     text: >-
@@ -76,7 +76,7 @@ conclusions:
       HCFCMAC can predict the swing trajectory while the robot moves, in line with the predictive role
       ascribed to the cerebellum.
     evidence: ["fig6.16.*", "fig6.17.*", "fig6.18.*"]
-    notebooks: [ch06_biped_model]
+    notebooks: [ch06_biped_control]
 
 research_questions:
   - id: Q1
@@ -112,12 +112,12 @@ research_questions:
   - id: Q7
     question: Which control strategy lets a biped step over an obstacle?
     answer_in_thesis: "§5.5, §6.3-6.4 (high-level/low-level split)"
-    notebooks: [ch05_footstep_planning, ch06_biped_model]
+    notebooks: [ch05_footstep_planning, ch06_biped_control]
     evidence: ["tab6.1.*", "tab6.3.*", "fig6.22.*", "fig6.30a.*", "fig6.30b.*"]
   - id: Q8
     question: How can one assess whether the proposed CMAC predicts the swing trajectory?
     answer_in_thesis: "§6.3.2, Figs 6.16-6.21"
-    notebooks: [ch06_biped_model]
+    notebooks: [ch06_biped_control]
     evidence: ["fig6.16.*", "fig6.17.*", "fig6.18.*"]
 
 objectives:
@@ -139,5 +139,5 @@ objectives:
   - id: O4
     objective: Evaluate HCFCMAC together with the footstep planner for a biped stepping over a moving obstacle.
     thesis_claims_met: "§7.1 closing paragraph"
-    notebooks: [ch06_biped_model]
+    notebooks: [ch06_biped_control]
     evidence: ["tab6.1.*", "tab6.3.*", "fig6.16.*", "fig6.22.*", "fig6.30a.*", "fig6.30b.*"]
