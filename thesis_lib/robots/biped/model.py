@@ -249,7 +249,8 @@ class FiveLinkBiped:
         """Integrate M θ̈ + C θ̇ + G = τ(t, θ, θ̇) with ``scipy.integrate.solve_ivp``.
 
         ``events``: :class:`Touchdown` / :class:`Obstacle` instances (terminal). ``options`` go to
-        ``solve_ivp`` (defaults: DOP853, rtol 1e-9, atol 1e-10, dense output off).
+        ``solve_ivp`` (defaults: DOP853, rtol 1e-9, atol 1e-10; with a moving obstacle ``max_step`` is a
+        quarter of its crossing time length/|v|, so the box cannot jump over a leg point between steps).
         """
         th0, dth0 = _vec("theta0", theta0), _vec("dtheta0", dtheta0)
         try:
@@ -271,16 +272,23 @@ class FiveLinkBiped:
             if not np.all(np.isfinite(y)):
                 raise SimulationError(f"non-finite state at t = {t:.6g} s: {y}")
             th, dth = y[:5], y[5:]
-            M, h = MH(th, dth, p)
-            f = -np.asarray(h, dtype=float).reshape(5)
-            if torque is not None:
-                tau = np.asarray(torque(t, th, dth), dtype=float)
-                if tau.shape != (5,) or not np.all(np.isfinite(tau)):
-                    raise SimulationError(f"torque at t = {t:.6g} s must be 5 finite numbers, got {tau}")
-                f = f + tau
-            return np.concatenate([dth, np.linalg.solve(np.asarray(M, dtype=float), f)])
+            with np.errstate(all="ignore"):
+                M, h = MH(th, dth, p)
+                f = -np.asarray(h, dtype=float).reshape(5)
+                if torque is not None:
+                    tau = np.asarray(torque(t, th, dth), dtype=float)
+                    if tau.shape != (5,) or not np.all(np.isfinite(tau)):
+                        raise SimulationError(f"torque at t = {t:.6g} s must be 5 finite numbers, got {tau}")
+                    f = f + tau
+                acc = np.linalg.solve(np.asarray(M, dtype=float), f)
+            if not np.all(np.isfinite(acc)):
+                raise SimulationError(f"non-finite acceleration at t = {t:.6g} s (state {y})")
+            return np.concatenate([dth, acc])
 
-        opts = {"method": "DOP853", "rtol": 1e-9, "atol": 1e-10}
+        opts: dict[str, Any] = {"method": "DOP853", "rtol": 1e-9, "atol": 1e-10}
+        moving = [e for e in events if isinstance(e, Obstacle) and e.v != 0]
+        if moving:  # a step must not let a moving box pass a leg point between two sign checks
+            opts["max_step"] = min(0.25 * e.length / abs(e.v) for e in moving)
         opts.update(options)
         sol = solve_ivp(rhs, (t0, t1), np.concatenate([th0, dth0]), events=evs or None, **opts)
         if sol.status == -1:
