@@ -94,21 +94,28 @@ def _points(n: int, seed: int = 0) -> list[dict[sp.Symbol, float]]:
     rng = np.random.default_rng(seed)
     pts = []
     for _ in range(n):
-        v = {s: rng.uniform(-np.pi, np.pi) for s in (*d.TH, *d.Q)}
+        v = {s: rng.uniform(-np.pi, np.pi) for s in (*d.TH, *d.Q, *d.DTH, *d.DQ)}
         v.update({s: rng.uniform(0.2, 2.0) for s in d.PARAMS})
         pts.append(v)
     return pts
 
 
-_SYMS = (*d.TH, *d.Q, *d.PARAMS)
+_SYMS = (*d.TH, *d.Q, *d.DTH, *d.DQ, *d.PARAMS)
+_POINTS = _points(N_POINTS)
 
 
 def identical(a: sp.Expr, b: sp.Expr, n: int = N_POINTS, tol: float = 1e-9) -> bool:
     """Numerical identity test of two expressions at ``n`` random points (see module docstring)."""
-    f = sp.lambdify(_SYMS, sp.sympify(a) - sp.sympify(b), "math")
-    for p in _points(n):
-        args = [p[s] for s in _SYMS]
-        if abs(f(*args)) > tol:
+    diff = sp.sympify(a) - sp.sympify(b)
+    syms = sorted(diff.free_symbols, key=lambda s: s.name)
+    unknown = set(syms) - set(_SYMS)
+    if unknown:
+        raise ValueError(f"unknown symbols {sorted(map(str, unknown))}; allowed: {[s.name for s in _SYMS]}")
+    if not syms:
+        return abs(float(diff)) <= tol
+    f = sp.lambdify(syms, diff, "math")
+    for p in _POINTS[:n] if n <= len(_POINTS) else _points(n):
+        if abs(f(*[p[s] for s in syms])) > tol:
             return False
     return True
 
@@ -119,6 +126,11 @@ def _fmt(e) -> str:
 
 def compare() -> pd.DataFrame:
     """One row per printed entry: block, entry, equation, printed, verdict, correct (fixed trunk), pinned."""
+    return _compare().copy()
+
+
+@cache
+def _compare() -> pd.DataFrame:
     rows = []
     printed = load_printed()
     for block in BLOCKS:
