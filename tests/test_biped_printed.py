@@ -100,6 +100,7 @@ def test_eqs6_12_6_15_model():
     pin = ev.loc["pinned stance foot", "nonzero entries equal"]
     n = ev.loc["fixed trunk", "nonzero printed"]
     assert min(ft, ft67) >= 0.7 * n and pin <= 0.25 * n
+    assert (ft, ft67, pin, n) == (58, 65, 13, 77)  # the counts quoted in data/errata/ch06.yaml
     # a33 is the decisive entry: 2(m1 + m2) r0² + I_C only if the trunk COM is fixed; pinned: m0 r0² + I_C
     assert same(FT.M[2, 2], 2 * (m1 + m2) * r0**2 + d.I_C)
     assert same(PIN.M[2, 2], m0 * r0**2 + d.I_C)
@@ -265,7 +266,7 @@ def test_eq6_71(table):
 
 def test_eqs6_74_6_78(table):
     """h_q as a matrix times q̇² cannot be right (squares do not commute with T), and row 3 is wrong."""
-    assert pr.hq_form_error() > 0.1
+    assert pr.hq_form_error() > 3.0  # "the relative error reaches 3" (data/errata/ch06.yaml)
     assert all(verdict(table, "hq", f"hq3{j}") == "wrong" for j in (1, 2, 4, 5))
     ok = ("equal", "equal (both models)")
     for i in (1, 2, 5):
@@ -282,3 +283,30 @@ def test_comparison_can_fail():
     """The identity test rejects a one-symbol change (guards against a comparison that always says equal)."""
     assert not pr.identical(m2 * r0 * r1 * sp.cos(t1 - t3), m2 * r0 * r2 * sp.cos(t1 - t3))
     assert pr.identical(sp.cos(t1 - t3), sp.cos(t1) * sp.cos(t3) + sp.sin(t1) * sp.sin(t3))
+
+
+def _my_errata():
+    import re
+
+    import yaml
+
+    from thesis_lib import config
+
+    entries = yaml.safe_load((config.DATA_DIR / "errata" / "ch06.yaml").read_text(encoding="utf-8"))
+    mine = []
+    for e in entries:
+        nums = [float(n.split(".")[1]) for n in re.findall(r"6\.\d+", e["where"])]
+        if (nums and max(nums) <= 79 and "eq" in e["where"]) or e["where"].startswith(("Fig 6.4", "link labels")):
+            mine.append(e)
+    return mine
+
+
+def test_errata_entries_6_1_to_6_79_are_settled_by_code():
+    """Every §6.2 erratum ends confirmed / rejected / not checkable and names an existing test here."""
+    mine = _my_errata()
+    assert len(mine) >= 24
+    for e in mine:
+        assert e["choice"].startswith(("confirmed", "rejected", "not checkable")), e["where"]
+        assert "pending" not in e["choice"] and "our SymPy" not in e["problem"] + e["choice"], e["where"]
+        path, _, name = e["checked_in"].partition("::")
+        assert path == "tests/test_biped_printed.py" and callable(globals().get(name)), e["checked_in"]
