@@ -152,6 +152,7 @@ def test_bad_input_raises():
         Touchdown(liftoff=0.0)
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
 def test_non_finite_state_raises_naming_time():
     def blow_up(t, th, w):
         return np.full(5, 1e306) if t > 0.05 else np.zeros(5)

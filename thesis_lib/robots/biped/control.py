@@ -78,11 +78,17 @@ class ComputedTorque:
         self.Kd = 2.0 * self.zeta * self.omega_n
 
     def __call__(self, t: float, theta: np.ndarray, dtheta: np.ndarray) -> np.ndarray:
+        M, h = self.robot.mass_and_bias(theta, dtheta)
+        return self.from_model(t, theta, dtheta, M, h)
+
+    def from_model(self, t: float, theta: np.ndarray, dtheta: np.ndarray, M: np.ndarray, h: np.ndarray) -> np.ndarray:
+        """The law with M(θ) and h = C θ̇ + G already evaluated (the integrator shares them when the
+        controller's model *is* the simulated robot; a controller with a different model computes its own)."""
         r = self.reference
         e = np.asarray(r.pos(t)) - theta
         de = np.asarray(r.vel(t)) - dtheta
         v = np.asarray(r.acc(t)) + self.Kd * de + self.Kp * e
-        return self.robot.mass_matrix(theta) @ v + self.robot.bias(theta, dtheta)
+        return M @ v + h
 
     def predicted_error(self, t, e0, de0) -> np.ndarray:
         """Error e(t) (len(t), 5) of the ideal closed loop ë + K_d ė + K_p e = 0 from (e0, ė0)."""

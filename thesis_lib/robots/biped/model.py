@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.linalg.lapack import dposv
 
 from thesis_lib.robots.biped.params import BipedParams
 
@@ -31,24 +32,32 @@ T = np.array([[1, -1, 1, 0, 0], [0, -1, 1, 0, 0], [0, 0, 1, 0, 0], [0, 0, -1, 1,
              dtype=float)
 
 
+def _solve_spd(M: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """M x = b for a symmetric positive-definite M (LAPACK dposv; general solve if M is not SPD)."""
+    _, x, info = dposv(M, b)
+    return x if info == 0 else np.linalg.solve(M, b)
+
+
 class SimulationError(RuntimeError):
     """Integration produced a non-finite state (or the solver failed)."""
 
 
 @dataclass(frozen=True)
 class _Funcs:
-    M: Callable
-    C: Callable
-    G: Callable
-    MH: Callable  # (M, C θ̇ + G) in one call, for the integrator
+    """Generated scalar functions (``math`` module, flat float lists: fast for single states)."""
+
+    M: Callable  # 25 entries, row-major
+    C: Callable  # 25 entries
+    G: Callable  # 5
+    MH: Callable  # 25 entries of M, then the 5 of C θ̇ + G, for the integrator
     K: Callable
     V: Callable
-    points: Callable
+    points: Callable  # x of every point in POINT_NAMES, then y
 
 
 @cache
 def generated(model: str = "pinned", cse: bool = True) -> _Funcs:
-    """Lambdified NumPy functions of the derivation of ``model`` (arguments: θ, θ̇, parameter vector)."""
+    """Lambdified functions of the derivation of ``model``; arguments (θ, θ̇, parameters) as float lists."""
     import sympy as sp
 
     from thesis_lib.robots.biped import derivation as d
@@ -56,13 +65,14 @@ def generated(model: str = "pinned", cse: bool = True) -> _Funcs:
     der = d.derive(model)
     args = [d.TH, d.DTH, d.PARAMS]
 
-    def lam(expr):
-        return sp.lambdify(args, expr, "numpy", cse=cse)
+    def lam(exprs):
+        return sp.lambdify(args, list(exprs), modules="math", cse=cse)
 
     h = der.C * sp.Matrix(d.DTH) + der.G
-    pts = sp.Matrix.hstack(*[der.points[n] for n in POINT_NAMES])
-    return _Funcs(M=lam(der.M), C=lam(der.C), G=lam(der.G), MH=lam([der.M, h]), K=lam(der.kinetic),
-                  V=lam(der.potential), points=lam(pts))
+    xs = [der.points[n][0] for n in POINT_NAMES]
+    ys = [der.points[n][1] for n in POINT_NAMES]
+    return _Funcs(M=lam(der.M), C=lam(der.C), G=lam(der.G), MH=lam([*der.M, *h]), K=lam([der.kinetic]),
+                  V=lam([der.potential]), points=lam(xs + ys))
 
 
 def _vec(name: str, x: Any, n: int = 5) -> np.ndarray:
@@ -94,7 +104,7 @@ class Touchdown:
         armed = [False]
 
         def ev(t, y):
-            h = robot.points(y[:5])["swing_foot"][1] - self.ground
+            h = robot._points(y[:5].tolist())["swing_foot"][1] - self.ground
             if not armed[0]:
                 if h > self.liftoff:
                     armed[0] = True
@@ -148,7 +158,7 @@ class Obstacle:
         s = np.linspace(0.0, 1.0, self.n_samples)[:, None]
 
         def ev(t, y):
-            p = robot.points(y[:5])
+            p = robot._points(y[:5].tolist())
             thigh = p["hip"] + s * (p["swing_knee"] - p["hip"])
             shank = p["swing_knee"] + s * (p["swing_foot"] - p["swing_knee"])
             return self.depth(t, np.vstack([thigh[1:], shank[1:]]))
@@ -184,47 +194,57 @@ class FiveLinkBiped:
         self.params = params
         self.model = model
         self._p = np.array(param_vector(params), dtype=float)
+        self._pl = self._p.tolist()
         self._f = generated(model)
 
     # kinematics -----------------------------------------------------------------------------------
     def points(self, theta: Sequence[float]) -> dict[str, np.ndarray]:
         """Joint positions and link COMs (x, y) in metres: names in :data:`POINT_NAMES`."""
-        th = _vec("theta", theta)
-        a = np.asarray(self._f.points(th, th, self._p), dtype=float)
+        th = _vec("theta", theta).tolist()
+        return self._points(th)
+
+    def _points(self, th: list[float]) -> dict[str, np.ndarray]:
+        a = np.array(self._f.points(th, th, self._pl), dtype=float).reshape(2, -1)
         return {n: a[:, k] for k, n in enumerate(POINT_NAMES)}
 
     # dynamics ---------------------------------------------------------------------------------------
     def mass_matrix(self, theta: Sequence[float]) -> np.ndarray:
-        th = _vec("theta", theta)
-        return np.asarray(self._f.M(th, th, self._p), dtype=float)
+        th = _vec("theta", theta).tolist()
+        return np.array(self._f.M(th, th, self._pl), dtype=float).reshape(5, 5)
 
     def coriolis(self, theta: Sequence[float], dtheta: Sequence[float]) -> np.ndarray:
         """The Coriolis/centrifugal matrix C(θ, θ̇) (Christoffel form): C θ̇ is the velocity torque."""
-        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
-        return np.asarray(self._f.C(th, dth, self._p), dtype=float)
+        th, dth = _vec("theta", theta).tolist(), _vec("dtheta", dtheta).tolist()
+        return np.array(self._f.C(th, dth, self._pl), dtype=float).reshape(5, 5)
 
     def gravity(self, theta: Sequence[float]) -> np.ndarray:
-        th = _vec("theta", theta)
-        return np.asarray(self._f.G(th, th, self._p), dtype=float).reshape(5)
+        th = _vec("theta", theta).tolist()
+        return np.array(self._f.G(th, th, self._pl), dtype=float)
 
     def bias(self, theta: Sequence[float], dtheta: Sequence[float]) -> np.ndarray:
         """C(θ, θ̇) θ̇ + G(θ)."""
-        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
-        return np.asarray(self._f.MH(th, dth, self._p)[1], dtype=float).reshape(5)
+        return self.mass_and_bias(theta, dtheta)[1]
+
+    def mass_and_bias(self, theta, dtheta) -> tuple[np.ndarray, np.ndarray]:
+        """(M(θ), C(θ, θ̇) θ̇ + G(θ)) from one generated call."""
+        return self._mh(_vec("theta", theta).tolist(), _vec("dtheta", dtheta).tolist())
+
+    def _mh(self, th: list[float], dth: list[float]) -> tuple[np.ndarray, np.ndarray]:
+        a = np.array(self._f.MH(th, dth, self._pl), dtype=float)
+        return a[:25].reshape(5, 5), a[25:]
 
     def energy(self, theta: Sequence[float], dtheta: Sequence[float]) -> tuple[float, float, float]:
         """(kinetic, potential, total) in J; potential energy zero at y = 0 (the stance foot)."""
-        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
-        k = float(self._f.K(th, dth, self._p))
-        v = float(self._f.V(th, dth, self._p))
+        th, dth = _vec("theta", theta).tolist(), _vec("dtheta", dtheta).tolist()
+        k = float(self._f.K(th, dth, self._pl)[0])
+        v = float(self._f.V(th, dth, self._pl)[0])
         return k, v, k + v
 
     def forward_dynamics(self, theta, dtheta, tau=None) -> np.ndarray:
         """θ̈ = M⁻¹(τ − C θ̇ − G); ``tau`` generalised torques conjugate to θ (None = zero)."""
-        th, dth = _vec("theta", theta), _vec("dtheta", dtheta)
+        M, h = self.mass_and_bias(theta, dtheta)
         tau = np.zeros(5) if tau is None else _vec("tau", tau)
-        M, h = self._f.MH(th, dth, self._p)
-        return np.linalg.solve(np.asarray(M, dtype=float), tau - np.asarray(h, dtype=float).reshape(5))
+        return _solve_spd(M, tau - h)
 
     # relative angles (eqs 6.47–6.63) ----------------------------------------------------------------
     @staticmethod
@@ -266,24 +286,35 @@ class FiveLinkBiped:
             if not isinstance(e, (Touchdown, Obstacle)):
                 raise TypeError(f"events must be Touchdown/Obstacle instances, got {type(e).__name__}")
             evs.append(e.make(self))
-        MH, p = self._f.MH, self._p
+        mh = self._mh
+        # a controller built on this very robot (ComputedTorque) can reuse the M, h the integrator evaluates
+        shared = torque if getattr(torque, "robot", None) is self and hasattr(torque, "from_model") else None
 
         def rhs(t, y):
-            if not np.all(np.isfinite(y)):
+            yl = y.tolist()
+            if not math.isfinite(sum(yl)):
                 raise SimulationError(f"non-finite state at t = {t:.6g} s: {y}")
-            th, dth = y[:5], y[5:]
-            with np.errstate(all="ignore"):
-                M, h = MH(th, dth, p)
-                f = -np.asarray(h, dtype=float).reshape(5)
-                if torque is not None:
-                    tau = np.asarray(torque(t, th, dth), dtype=float)
-                    if tau.shape != (5,) or not np.all(np.isfinite(tau)):
-                        raise SimulationError(f"torque at t = {t:.6g} s must be 5 finite numbers, got {tau}")
-                    f = f + tau
-                acc = np.linalg.solve(np.asarray(M, dtype=float), f)
-            if not np.all(np.isfinite(acc)):
+            th, dth = yl[:5], yl[5:]
+            try:
+                M, h = mh(th, dth)
+            except (OverflowError, ValueError) as exc:
+                raise SimulationError(f"state overflowed at t = {t:.6g} s: {exc}") from exc
+            f = -h
+            if torque is not None:
+                if shared is not None:
+                    tau = shared.from_model(t, y[:5], y[5:], M, h)
+                else:
+                    tau = np.asarray(torque(t, y[:5], y[5:]), dtype=float)
+                if tau.shape != (5,) or not math.isfinite(tau.sum()):
+                    raise SimulationError(f"torque at t = {t:.6g} s must be 5 finite numbers, got {tau}")
+                f = f + tau
+            acc = _solve_spd(M, f)
+            if not math.isfinite(acc.sum()):
                 raise SimulationError(f"non-finite acceleration at t = {t:.6g} s (state {y})")
-            return np.concatenate([dth, acc])
+            out = np.empty(10)
+            out[:5] = y[5:]
+            out[5:] = acc
+            return out
 
         opts: dict[str, Any] = {"method": "DOP853", "rtol": 1e-9, "atol": 1e-10}
         moving = [e for e in events if isinstance(e, Obstacle) and e.v != 0]

@@ -1,0 +1,103 @@
+"""Benchmarks for the five-link biped (run: .venv/bin/python benchmarks/bench_biped.py [--quick]).
+
+1. Simulated seconds per wall second for one single-support step (0.5 s simulated), unforced and with the
+   computed-torque tracking controller on, using the generated (lambdify, cse=True) functions and
+   ``solve_ivp`` at two tolerances. Target: ≥ 100× real time on one core; the ratio is printed beside it.
+2. Cost of one mass-matrix evaluation: the generated cse function against ``lambdify`` of the raw
+   (un-simplified, non-cse) SymPy mass matrix Σ m Jᵀ J + I built from the COM Jacobians.
+
+Timings are wall-clock on a shared machine; compare the ratios, not the absolute numbers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import sympy as sp
+
+from thesis_lib.robots.biped import BipedParams
+from thesis_lib.robots.biped import derivation as d
+from thesis_lib.robots.biped.control import ComputedTorque, JointReference
+from thesis_lib.robots.biped.model import FiveLinkBiped
+
+TARGET = 100.0
+STEP = 0.5  # s simulated
+BASE = np.array([-0.20, -0.15, 0.10, 0.55, 0.25])
+AMP = np.array([0.15, 0.10, 0.05, 0.30, 0.25])
+W = 2 * np.pi / 0.6
+
+
+def _best(fn, repeat: int) -> float:
+    best = np.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def bench_simulation(repeat: int) -> None:
+    robot = FiveLinkBiped(BipedParams.rabbit())
+    ref = JointReference(pos=lambda t: BASE + AMP * np.sin(W * t), vel=lambda t: AMP * W * np.cos(W * t),
+                         acc=lambda t: -AMP * W**2 * np.sin(W * t))
+    ctrl = ComputedTorque(robot, ref)
+    th0, w0 = BASE, np.array([0.5, -0.3, 0.2, 0.6, -0.4])
+    print(f"1. single-support step of {STEP} s simulated (target ≥ {TARGET:.0f}× real time)")
+    print(f"   {'case':<34}{'tolerance':<22}{'wall (ms)':>10}{'× real time':>14}{'RHS calls':>11}")
+    for label, torque, x0 in (("unforced", None, (th0, w0)), ("computed-torque tracking", ctrl, (ref.pos(0), ref.vel(0)))):
+        for method, rtol, atol in (("RK45", 1e-6, 1e-8), ("DOP853", 1e-9, 1e-10)):
+            out = {}
+
+            def run(torque=torque, x0=x0, method=method, rtol=rtol, atol=atol, out=out):
+                out["tr"] = robot.simulate(*x0, (0.0, STEP), torque=torque, method=method, rtol=rtol, atol=atol)
+
+            wall = _best(run, repeat)
+            ratio = STEP / wall
+            flag = "ok" if ratio >= TARGET else "below target"
+            print(f"   {label:<34}{method + f' rtol {rtol:g}':<22}{wall * 1e3:>10.1f}{ratio:>13.0f}×"
+                  f"{out['tr'].sol.nfev:>11}  {flag}")
+
+
+def bench_mass_matrix(n: int) -> None:
+    robot = FiveLinkBiped(BipedParams.rabbit())
+    pts = d.points("pinned")
+    th = sp.Matrix(d.TH)
+    raw = sp.zeros(5, 5)
+    mass = {"A": d.m2, "B": d.m1, "C": d.m0, "D": d.m1, "E": d.m2}
+    inertia = {"A": d.I_A, "B": d.I_B, "C": d.I_C, "D": d.I_D, "E": d.I_E}
+    for k, link in enumerate("ABCDE"):
+        J = pts[f"com_{link}"].jacobian(th)
+        raw += mass[link] * J.T * J
+        raw[k, k] += inertia[link]
+    raw_f = sp.lambdify([d.TH, d.PARAMS], raw, "numpy", cse=False)
+    p = robot._p
+    rng = np.random.default_rng(0)
+    states = rng.uniform(-np.pi, np.pi, (n, 5))
+    assert np.allclose(np.array(raw_f(states[0], p), dtype=float), robot.mass_matrix(states[0]))
+    gen = robot._f.M
+
+    def run_gen():
+        for s in states:
+            gen(s, s, p)
+
+    def run_raw():
+        for s in states:
+            raw_f(s, p)
+
+    tg, tr = _best(run_gen, 3) / n, _best(run_raw, 3) / n
+    print(f"2. one mass-matrix evaluation ({n} states): generated cse {tg * 1e6:.1f} µs, raw lambdify "
+          f"{tr * 1e6:.1f} µs → generated is {tr / tg:.1f}× faster")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    a = ap.parse_args()
+    bench_simulation(repeat=2 if a.quick else 5)
+    bench_mass_matrix(n=2000 if a.quick else 20000)
+
+
+if __name__ == "__main__":
+    main()
