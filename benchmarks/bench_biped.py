@@ -45,9 +45,11 @@ def bench_simulation(repeat: int) -> None:
     ctrl = ComputedTorque(robot, ref)
     th0, w0 = BASE, np.array([0.5, -0.3, 0.2, 0.6, -0.4])
     print(f"1. single-support step of {STEP} s simulated (target ≥ {TARGET:.0f}× real time)")
-    print(f"   {'case':<34}{'tolerance':<22}{'wall (ms)':>10}{'× real time':>14}{'RHS calls':>11}")
+    print("   (accuracy: max |θ(0.5 s) − θ_ref-solution| against DOP853 at rtol 1e-12)")
+    print(f"   {'case':<28}{'tolerance':<22}{'wall (ms)':>10}{'× real time':>14}{'RHS calls':>11}{'error (rad)':>13}")
     for label, torque, x0 in (("unforced", None, (th0, w0)), ("computed-torque tracking", ctrl, (ref.pos(0), ref.vel(0)))):
-        for method, rtol, atol in (("RK45", 1e-6, 1e-8), ("DOP853", 1e-9, 1e-10)):
+        exact = robot.simulate(*x0, (0.0, STEP), torque=torque, rtol=1e-12, atol=1e-13).theta[-1]
+        for method, rtol, atol in (("RK45", 1e-4, 1e-6), ("RK45", 1e-6, 1e-8), ("DOP853", 1e-9, 1e-10)):
             out = {}
 
             def run(torque=torque, x0=x0, method=method, rtol=rtol, atol=atol, out=out):
@@ -56,8 +58,9 @@ def bench_simulation(repeat: int) -> None:
             wall = _best(run, repeat)
             ratio = STEP / wall
             flag = "ok" if ratio >= TARGET else "below target"
-            print(f"   {label:<34}{method + f' rtol {rtol:g}':<22}{wall * 1e3:>10.1f}{ratio:>13.0f}×"
-                  f"{out['tr'].sol.nfev:>11}  {flag}")
+            err = np.abs(out["tr"].theta[-1] - exact).max()
+            print(f"   {label:<28}{method + f' rtol {rtol:g}':<22}{wall * 1e3:>10.1f}{ratio:>13.0f}×"
+                  f"{out['tr'].sol.nfev:>11}{err:>13.1e}  {flag}")
 
 
 def bench_mass_matrix(n: int) -> None:
