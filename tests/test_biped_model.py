@@ -30,6 +30,7 @@ def test_points_link_lengths(th):
     assert dist("hip", "swing_knee") == pytest.approx(prm.l1)
     assert dist("swing_knee", "swing_foot") == pytest.approx(prm.l2)
     assert dist("hip", "torso_com") == pytest.approx(prm.r0)
+    assert dist("hip", "torso_top") == pytest.approx(prm.l0)
     assert dist("hip", "com_B") == pytest.approx(prm.r1) and dist("hip", "com_D") == pytest.approx(prm.r1)
     assert dist("stance_knee", "com_A") == pytest.approx(prm.r2)
     assert dist("swing_knee", "com_E") == pytest.approx(prm.r2)

@@ -129,7 +129,7 @@ def test_eq6_21_euler_lagrange_total_derivative():
     f = sp.lambdify([d.TH, d.DTH, acc, d.PARAMS], sp.Matrix(rows) - model)
     rng = np.random.default_rng(0)
     for _ in range(10):
-        val = np.array(f(rng.uniform(-3, 3, 5), rng.normal(size=5), rng.normal(size=5), rng.uniform(0.2, 2, 14)),
+        val = np.array(f(rng.uniform(-3, 3, 5), rng.normal(size=5), rng.normal(size=5), rng.uniform(0.2, 2, len(d.PARAMS))),
                        dtype=float)
         assert np.abs(val).max() < 1e-9
 

@@ -50,10 +50,7 @@ def _robot() -> FiveLinkBiped:
 
 
 def _pts(robot: FiveLinkBiped, theta) -> dict[str, np.ndarray]:
-    p = dict(robot.points(theta))
-    t3 = theta[2]
-    p["torso_top"] = p["hip"] + robot.params.l0 * np.array([np.sin(t3), np.cos(t3)])
-    return p
+    return robot.points(theta)
 
 
 def _draw_body(ax, p, links=_LINKS, coms: bool = True, labels: bool = True) -> None:

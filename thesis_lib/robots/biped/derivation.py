@@ -35,7 +35,7 @@ MODELS = ("pinned", "fixed_trunk", "fixed_trunk_printed_6_7")
 TH = sp.symbols("th1:6", real=True)
 DTH = sp.symbols("dth1:6", real=True)
 m0, m1, m2 = sp.symbols("m0 m1 m2", positive=True)
-l1, l2 = sp.symbols("l1 l2", positive=True)
+l0, l1, l2 = sp.symbols("l0 l1 l2", positive=True)  # l0: torso length, drawing only
 r0, r1, r2 = sp.symbols("r0 r1 r2", nonnegative=True)
 I_A, I_B, I_C, I_D, I_E = sp.symbols("I_A I_B I_C I_D I_E", nonnegative=True)
 g = sp.Symbol("g", nonnegative=True)
@@ -44,7 +44,7 @@ Q = sp.symbols("gamma_L beta_L phi beta_R gamma_R", real=True)
 DQ = sp.symbols("dgamma_L dbeta_L dphi dbeta_R dgamma_R", real=True)
 
 #: physical-parameter symbols in the order of :func:`param_vector`
-PARAMS = (m0, m1, m2, l1, l2, r0, r1, r2, I_A, I_B, I_C, I_D, I_E, g)
+PARAMS = (m0, m1, m2, l1, l2, r0, r1, r2, I_A, I_B, I_C, I_D, I_E, g, l0)
 #: every symbol a printed entry may use (names as in data/equations/ch06_printed.yaml)
 NAMESPACE = {s.name: s for s in (*TH, *DTH, *PARAMS, *Q, *DQ)}
 
@@ -90,7 +90,7 @@ def points(model: str = "pinned") -> dict[str, sp.Matrix]:
     if model == "fixed_trunk_printed_6_7":
         com_D = hip + r1 * up(t4)  # eq 6.7 as printed: x_D = … + r1 sin θ4, y_D = … + r1 cos θ4
     return {
-        "stance_foot": foot, "stance_knee": knee, "hip": hip, "torso_com": torso,
+        "stance_foot": foot, "stance_knee": knee, "hip": hip, "torso_com": torso, "torso_top": hip + l0 * up(t3),
         "swing_knee": swing_knee, "swing_foot": swing_foot,
         "com_A": knee - r2 * up(t1), "com_B": hip - r1 * up(t2), "com_C": torso,
         "com_D": com_D, "com_E": swing_knee + r2 * down(t5),
@@ -209,7 +209,7 @@ def param_values(params) -> dict[sp.Symbol, float]:
     """Numeric values of :data:`PARAMS` from a :class:`~thesis_lib.robots.biped.params.BipedParams`."""
     return {m0: params.m0, m1: params.m1, m2: params.m2, l1: params.l1, l2: params.l2, r0: params.r0,
             r1: params.r1, r2: params.r2, I_A: params.I2, I_B: params.I1, I_C: params.I0, I_D: params.I1,
-            I_E: params.I2, g: params.g}
+            I_E: params.I2, g: params.g, l0: params.l0}
 
 
 def param_vector(params) -> list[float]:

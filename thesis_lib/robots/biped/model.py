@@ -21,7 +21,7 @@ from scipy.linalg.lapack import dposv
 
 from thesis_lib.robots.biped.params import BipedParams
 
-POINT_NAMES = ("stance_foot", "stance_knee", "hip", "torso_com", "swing_knee", "swing_foot",
+POINT_NAMES = ("stance_foot", "stance_knee", "hip", "torso_com", "torso_top", "swing_knee", "swing_foot",
                "com_A", "com_B", "com_C", "com_D", "com_E")
 
 #: eq 6.47 as a constant matrix, q = P θ with q = (γ_L, β_L, φ, β_R, γ_R)
