@@ -33,8 +33,9 @@ class Ch06ModelSettings:
 SETTINGS = config.Scale(quick=Ch06ModelSettings(mujoco_states=20, mujoco_duration=0.5, energy_duration=2.0, seed=0),
                         full=Ch06ModelSettings(mujoco_states=200, mujoco_duration=1.0, energy_duration=5.0, seed=0))
 
-#: illustrative single-support posture for the drawings (rad): hip behind the stance foot, swing leg forward
-POSTURE = np.array([-0.20, -0.15, 0.10, 0.55, 0.25])
+#: illustrative single-support posture for the drawings (rad): hip behind the stance foot, knees flexed forward,
+#: swing leg ahead
+POSTURE = np.array([0.05, -0.25, 0.25, 0.60, 0.10])
 #: initial state of the trajectory and energy runs (rad, rad/s); our choice
 THETA0 = np.array([0.10, 0.15, 0.05, 0.20, 0.10])
 DTHETA0 = np.array([0.50, -0.30, 0.20, 0.60, -0.40])
