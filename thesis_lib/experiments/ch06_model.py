@@ -261,3 +261,37 @@ def tab6_rabbit() -> Result:
                "I2": ("shank inertia about its COM (I_A, I_E)", "kg m²"), "g": ("gravity", "m/s²")}
     rows = [{"symbol": k, "meaning": v[0], "value": getattr(p, k), "unit": v[1]} for k, v in meaning.items()]
     return Result(pd.DataFrame(rows), extras={"source": p.source})
+
+
+#: tracking demo: θ_ref(t) = POSTURE + AMP sin(2π t / PERIOD) (our choice), started off the reference by E0
+TRACK_AMP = np.array([0.15, 0.10, 0.05, 0.30, 0.25])
+TRACK_PERIOD = 0.6  # s, about one step
+TRACK_E0 = np.array([0.05, -0.04, 0.03, -0.06, 0.08])  # rad
+
+
+@register("fig6.x_tracking", kind="figure", chapter=6, title="Computed-torque tracking: error vs the linear prediction")
+def fig6_tracking() -> Result:
+    from thesis_lib.robots.biped.control import ComputedTorque, JointReference
+
+    robot = _robot()
+    w = 2 * np.pi / TRACK_PERIOD
+    ref = JointReference(pos=lambda t: POSTURE + TRACK_AMP * np.sin(w * t),
+                         vel=lambda t: TRACK_AMP * w * np.cos(w * t),
+                         acc=lambda t: -TRACK_AMP * w**2 * np.sin(w * t))
+    ctrl = ComputedTorque(robot, ref)
+    ts = np.linspace(0.0, TRACK_PERIOD, 121)
+    tr = ctrl.track(ref.pos(0.0) - TRACK_E0, ref.vel(0.0), (0.0, TRACK_PERIOD), t_eval=ts, rtol=1e-10, atol=1e-12)
+    err = np.array([ref.pos(t) for t in tr.t]) - tr.theta
+    pred = ctrl.predicted_error(ts, TRACK_E0, np.zeros(5))
+    fig, ax = plotting.subplots(figsize=(6.4, 3.4))
+    for k in range(5):
+        line, = ax.plot(ts, err[:, k], label=f"θ{k + 1}")
+        ax.plot(ts, pred[:, k], ls="--", color=line.get_color(), lw=1)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("tracking error θ_ref − θ (rad)")
+    ax.legend(ncol=5, fontsize=7, title=f"solid: simulated, dashed: linear prediction (ω_n = {ctrl.omega_n:g} rad/s, "
+              f"ζ = {ctrl.zeta:g})", title_fontsize=7)
+    plotting.stamp(fig)
+    return Result(fig, extras={"max |simulated − predicted| (rad)": float(np.abs(err - pred).max()),
+                               "final |error| (rad)": float(np.abs(err[-1]).max())})
+
