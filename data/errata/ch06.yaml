@@ -159,59 +159,59 @@
     the cubic coefficient), which contradicts 6.81
   choice: 'proposed: use the local form implied by 6.82; check against scipy.interpolate.CubicSpline(bc_type=''natural'')
     (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.82
   printed: b_i = −(h_i/6)[…] − (h_i/3) z_i + (y_{i+1} − y_i)/h_i
   problem: 'the first term has lost its factor: it should be −(h_i/6) z_{i+1}'
   choice: 'proposed: b_i = −(h_i/6) z_{i+1} − (h_i/3) z_i + (y_{i+1} − y_i)/h_i (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.84
   printed: u_1 = 2(h_0 − h_1)
   problem: the natural-spline tridiagonal diagonal is 2(h_0 + h_1); here b_i also means the slope (y_{i+1} − y_i)/h_i,
     clashing with the b_i of 6.82
   choice: 'proposed: u_1 = 2(h_0 + h_1), v_1 = 6(s_1 − s_0) with s_i the secant slopes (pending: chapter 6 not yet
     reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.90
   printed: a² + b² = 1
   problem: a and b are the components of the knee-to-foot vector, so the right side must be the squared shank length
     l2²; with l2², eq 6.92 follows exactly
   choice: 'proposed: a² + b² = l2² (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.91
   printed: θ2 = atg(√(A² + B² − C²)/C) ∓ atg(A/B)
   problem: the solutions of A sinθ2 + B cosθ2 = C are θ2 = atg(A/B) ± atg(√(A² + B² − C²)/C); the printed '−' branch
     is the negative of a true solution, so 6.91 disagrees with the branch table 6.101/6.102
   choice: 'proposed: solve with atan2 and select the branch of 6.102; verify by forward kinematics (pending: chapter
     6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.93
   printed: θ1 = atg(√(A1² + B1² + C1²)/C1) ∓ atg(A1/B1)  (case 'C = 0')
   problem: '''+C1²'' under the root should be ''−C1²'', and why C = 0 yields an equation for θ1 is not explained'
   choice: 'pending: chapter 6 not yet reproduced'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.94
   printed: C1 = 2l1² + 2l1 l2 + P3x² + P3y² (unbalanced parenthesis)
   problem: 'typesetting: unbalanced parenthesis; the derivation of A1, B1, C1 is not shown'
   choice: 'pending: chapter 6 not yet reproduced'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.96
   printed: l2 sin(θ2 + θ3) = b
   problem: treats θ3 as the knee angle relative to the thigh, whereas the text defines θ3 as the shank angle (inventory
     C17)
   choice: 'proposed: state one convention (relative knee angle) and use it in 6.96-6.102 (pending: chapter 6 not
     yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.98
   printed: θ3 = atg(√(F² + G² − H²)/H) ∓ atg(F/G)
   problem: same branch/sign problem as 6.91; correct form atg(F/G) ± atg(√(F² + G² − H²)/H)
   choice: 'proposed: atan2 with the 6.102 branch (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: eq 6.101
   printed: numbered only in the prose ('this equation number is 6.101')
   problem: 'gap in the equation numbering: the table of the four (θ2, θ3) sign combinations carries no printed number'
   choice: no change needed
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: Fig 6.4 / eq 6.49
   printed: M = [M_L1, M_R1, M_φ, M_R2, M_L2] vs q = [γ_L, β_L, φ, β_R, γ_R]
   problem: the left/right order of the torque vector does not match the order of the coordinates
@@ -224,7 +224,7 @@
     leg, θ2 swing thigh, θ3 swing shank (§6.3.1.2.1)
   problem: the same symbols carry three different meanings in one chapter (inventory C17)
   choice: 'pending: chapter 6 not yet reproduced'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: link labels A-E (§6.2.1)
   printed: A = shank, B = thigh, C = upper body, D/E = 'thigh and shank of stance leg'
   problem: eqs 6.4/6.5 build A and B from θ1, θ2 (the stance chain of 6.1) and D/E from θ4, θ5 (the swing chain of 6.2),
