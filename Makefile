@@ -42,7 +42,9 @@ $(ASSETS)/.done: Makefile
 assets: $(ASSETS)/.done
 
 # Full-mode book. The cache guard wipes the execution cache when thesis_lib, data/ or the lock change
-# (the Jupyter cache keys only on code cells).
+# (the Jupyter cache keys only on code cells); it then also moves that mode's results folder aside
+# (build/results/<mode>.stale), so the report pages never show results of older code. It wipes the cache
+# too when the results folder is missing or a corrupt results file was set aside (chNN.json.corrupt).
 # --all re-reads every page (unchanged notebooks come from the execution cache, so this is cheap) so that
 # the report pages, which are always re-executed, see the current results.
 book: $(STAMP) $(ASSETS)/.done

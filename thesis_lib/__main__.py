@@ -45,8 +45,8 @@ def _reproduce(ids: list[str], out: Path, record: bool = True) -> int:
             written = plotting.save(result, exp_id, out)
             plt.close(result)
         elif isinstance(result, pd.DataFrame):
-            p = out / f"{exp_id}.csv"
-            result.to_csv(p, index=False)
+            p = config.atomic_write(out / f"{exp_id}.csv",
+                                    lambda tmp, df=result: df.to_csv(tmp, index=False))
             written = [p]
         else:
             print(f"FAILED {exp_id}: returned {type(result).__name__}, expected Figure or DataFrame",
@@ -64,12 +64,30 @@ def cache_guard(cache_dir: Path, stamp_file: Path, current: str | None = None,
     """Wipe the notebook execution cache ``cache_dir`` when it can no longer be trusted; True if wiped.
 
     It is wiped when the stored fingerprint (``stamp_file``) differs from ``current`` (library, data,
-    lock or mode changed), and when ``results_dir`` is given but missing: cached notebooks are not
-    re-executed, so they would not re-record the results the report pages read.
+    lock or mode changed), and, when ``results_dir`` is given, if that folder is missing or holds a
+    ``*.corrupt`` file set aside since the last guard: cached notebooks are not re-executed, so they would
+    not re-record the results the report pages read.
+
+    When the fingerprint changed, the results of that mode were computed by other code or data: the
+    folder ``results_dir`` is moved aside to ``<results_dir>.stale`` (replacing an older one) so the report
+    pages never mix them with new results; the re-executed notebooks record afresh.
     """
     current = config.fingerprint() if current is None else current
     previous = stamp_file.read_text().strip() if stamp_file.exists() else None
-    stale = previous != current or (results_dir is not None and not Path(results_dir).is_dir())
+    changed = previous != current
+    stale = changed
+    if results_dir is not None:
+        results_dir = Path(results_dir)
+        if changed and results_dir.is_dir():
+            aside = results_dir.with_name(results_dir.name + ".stale")
+            if aside.exists():
+                shutil.rmtree(aside)
+            results_dir.rename(aside)
+        if not results_dir.is_dir():
+            stale = True
+        elif stamp_file.exists():
+            since = stamp_file.stat().st_mtime
+            stale = stale or any(p.stat().st_mtime >= since for p in results_dir.glob("*.corrupt"))
     wiped = False
     if stale and cache_dir.exists():
         shutil.rmtree(cache_dir)
@@ -98,7 +116,9 @@ def main(argv: list[str] | None = None) -> int:
     cg = sub.add_parser("cache-guard", help="wipe the notebook execution cache if the fingerprint changed")
     cg.add_argument("cache_dir", type=Path)
     cg.add_argument("--stamp", type=Path, required=True)
-    cg.add_argument("--results", type=Path, help="results folder the cached notebooks wrote (wipe if missing)")
+    cg.add_argument("--results", type=Path,
+                    help="results folder of this mode: moved aside when the fingerprint changed; the cache is "
+                         "wiped if it is missing or a corrupt results file was set aside")
     args = parser.parse_args(argv)
 
     if args.cmd == "list":
@@ -110,10 +130,17 @@ def main(argv: list[str] | None = None) -> int:
     if args.cmd == "reproduce":
         from thesis_lib.experiments import load_all
 
+        registry = load_all()
         if args.all:
-            ids = list(load_all())
+            ids = list(registry)
         else:
-            ids = [("fig" + args.figure) if args.figure else ("tab" + args.table)]
+            kind, prefix, number = ("figure", "fig", args.figure) if args.figure else ("table", "tab", args.table)
+            exp_id = number if number.startswith(prefix) else prefix + number
+            if exp_id not in registry:
+                valid = ", ".join(e.id.removeprefix(prefix) for e in registry.values() if e.kind == kind)
+                print(f"error: no registered {kind} {exp_id!r}; valid {kind}s: {valid}", file=sys.stderr)
+                return 2
+            ids = [exp_id]
         print(f"mode: {config.MODE}; writing to {args.out}")
         return _reproduce(ids, args.out, record=args.record)
     if args.cmd == "compare":
@@ -121,6 +148,10 @@ def main(argv: list[str] | None = None) -> int:
 
         from thesis_lib import repro
 
+        if args.chapter is not None and args.chapter not in (chapters := repro.chapters()):
+            print(f"error: no registry rows for chapter {args.chapter}; valid chapters: "
+                  f"{', '.join(map(str, chapters))}", file=sys.stderr)
+            return 2
         with pd.option_context("display.max_rows", None, "display.width", 200, "display.max_colwidth", 40):
             print(repro.compare(chapter=args.chapter).drop(columns=["reason"]))
         return 0
@@ -129,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.cmd == "cache-guard":
         wiped = cache_guard(args.cache_dir, args.stamp, results_dir=args.results)
-        print("execution cache wiped (fingerprint changed or results missing)" if wiped
+        print("execution cache wiped (fingerprint changed, results missing or corrupt)" if wiped
               else "execution cache kept (or absent)")
         return 0
     return 2  # pragma: no cover

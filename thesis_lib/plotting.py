@@ -89,12 +89,15 @@ def caption(text: str, seeds: Sequence[int] | int | None = None) -> str:
 
 
 def save(fig: Figure, name: str, directory: Path | None = None) -> list[Path]:
-    """Save ``fig`` as PNG and SVG under ``build/reproduced/`` (or ``directory``)."""
+    """Save ``fig`` as PNG and SVG under ``build/reproduced/`` (or ``directory``), each written atomically."""
     directory = (config.BUILD_DIR / "reproduced") if directory is None else Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     paths = []
     for ext in ("png", "svg"):
-        p = directory / f"{name}.{ext}"
-        fig.savefig(p, bbox_inches="tight", metadata={"Date": None} if ext == "svg" else None)
-        paths.append(p)
+        meta = {"Date": None} if ext == "svg" else None
+
+        def write(tmp: Path, ext: str = ext, meta: dict | None = meta) -> None:
+            fig.savefig(tmp, format=ext, bbox_inches="tight", metadata=meta)
+
+        paths.append(config.atomic_write(directory / f"{name}.{ext}", write))  # temp file + os.replace
     return paths

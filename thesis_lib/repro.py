@@ -28,6 +28,7 @@ import os
 import re
 import tempfile
 import time
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -64,6 +65,10 @@ _REPORTED_DIR = config.DATA_DIR / "thesis_reported"
 
 class RegistryError(ValueError):
     """A registry file or a recorded result breaks the schema."""
+
+
+class CorruptResultsWarning(UserWarning):
+    """A results file could not be read; it was moved aside (``chNN.json.corrupt``) and treated as empty."""
 
 
 @dataclass(frozen=True)
@@ -134,12 +139,23 @@ def _validate_row(row: Any, where: str) -> Reported:
     )
 
 
-def load_reported(directory: Path | None = None) -> dict[str, Reported]:
-    """Load and validate every ``*.yaml`` registry file; ids must be unique across files."""
-    directory = _REPORTED_DIR if directory is None else Path(directory)
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+# directory -> (signature of its *.yaml files, parsed rows); re-parsed only when a file changes
+_REPORTED_CACHE: dict[Path, tuple[tuple[tuple[str, int, int], ...], dict[str, Reported]]] = {}
+
+
+def _registry_signature(directory: Path) -> tuple[tuple[str, int, int], ...]:
+    sig = []
+    for path in sorted(directory.glob("*.yaml")):
+        st = path.stat()
+        sig.append((path.name, st.st_mtime_ns, st.st_size))
+    return tuple(sig)
+
+
+def _parse_reported(directory: Path) -> dict[str, Reported]:
     rows: dict[str, Reported] = {}
     for path in sorted(directory.glob("*.yaml")):
-        content = yaml.safe_load(path.read_text(encoding="utf-8"))
+        content = yaml.load(path.read_text(encoding="utf-8"), Loader=_YAML_LOADER)  # noqa: S506 (safe loader)
         if content is None:
             continue
         if not isinstance(content, list):
@@ -152,9 +168,39 @@ def load_reported(directory: Path | None = None) -> dict[str, Reported]:
     return rows
 
 
+def _reported(directory: Path | None = None) -> dict[str, Reported]:
+    """The parsed registry of ``directory``, shared (do not mutate): parsed once per process and again only
+    when a file's name, modification time or size changes."""
+    directory = (_REPORTED_DIR if directory is None else Path(directory)).resolve()
+    sig = _registry_signature(directory)
+    hit = _REPORTED_CACHE.get(directory)
+    if hit is not None and hit[0] == sig:
+        return hit[1]
+    rows = _parse_reported(directory)
+    _REPORTED_CACHE[directory] = (sig, rows)
+    return rows
+
+
+def load_reported(directory: Path | None = None) -> dict[str, Reported]:
+    """Load and validate every ``*.yaml`` registry file; ids must be unique across files.
+
+    The parse is cached per process and keyed by the files' names, mtimes and sizes, so an edited file is
+    re-read; the returned dict is a fresh copy (the rows themselves are frozen).
+    """
+    return dict(_reported(directory))
+
+
+def chapters(directory: Path | None = None) -> list[int]:
+    """Chapters the registry knows: those of its rows and those named by a ``chNN*.yaml`` file (which may
+    hold no rows: the chapter reports no number of its own)."""
+    directory = _REPORTED_DIR if directory is None else Path(directory)
+    named = {int(m.group(1)) for p in directory.glob("*.yaml") if (m := re.match(r"ch(\d+)", p.name))}
+    return sorted(named | {row.chapter for row in _reported(directory).values()})
+
+
 def reference(row_id: str) -> Reported:
     """The thesis's reported row ``row_id`` (raises ``KeyError`` naming the id if unknown)."""
-    rows = load_reported()
+    rows = _reported()
     if row_id not in rows:
         raise KeyError(f"no registry row {row_id!r} in data/thesis_reported/")
     return rows[row_id]
@@ -254,20 +300,70 @@ def record(
     path = results_dir() / f"ch{ref.chapter:02d}.json"
     path.parent.mkdir(parents=True, exist_ok=True)
     # Two notebooks of one chapter may run in parallel (pytest -n 2): serialise read-modify-write.
-    with open(path.with_suffix(".lock"), "w") as lock:
+    with open(_lock_path(path), "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        data = json.loads(path.read_text(encoding="utf-8")) if path.exists() else {}
+        data = _read_results_file(path, locked=True)
         data[row_id] = entry
         _atomic_write_json(path, data)
     return entry
 
 
+def _lock_path(path: Path) -> Path:
+    return path.with_suffix(".lock")
+
+
+def _parse_results(path: Path) -> dict[str, Any] | None:
+    """The results file's content, ``{}`` if it does not exist, ``None`` if it is corrupt."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return {}
+    except UnicodeDecodeError:
+        return None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError:
+        return None
+    if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
+        return None
+    return data
+
+
+def _read_results_file(path: Path, locked: bool = False) -> dict[str, Any]:
+    """Read one ``chNN.json``; a corrupt file is reported by name, moved aside and treated as empty.
+
+    The move happens under the file's lock (``locked=True``: the caller already holds it), and only if the
+    file is still corrupt when re-read under the lock, so a concurrent :func:`record` that has just
+    rewritten it is never moved aside. The corrupt copy is kept as ``chNN.json.corrupt`` (the newest one
+    replaces an older one) and touched, so the book's cache guard re-executes the notebooks that recorded it.
+    """
+    data = _parse_results(path)
+    if data is not None:
+        return data
+    if locked:
+        return _move_aside(path)
+    with open(_lock_path(path), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        data = _parse_results(path)  # still corrupt now that no writer can be mid-way?
+        return data if data is not None else _move_aside(path)
+
+
+def _move_aside(path: Path) -> dict[str, Any]:
+    aside = path.with_name(path.name + ".corrupt")
+    os.replace(path, aside)
+    os.utime(aside)
+    warnings.warn(f"results file {path} is corrupt (not a JSON object of results): moved aside to "
+                  f"{aside.name}; its chapter counts as not recorded until the next run records it again",
+                  CorruptResultsWarning, stacklevel=4)
+    return {}
+
+
 def load_results(mode: str | None = None) -> dict[str, dict[str, Any]]:
-    """All recorded results of a mode, keyed by id."""
+    """All recorded results of a mode, keyed by id (a corrupt chapter file warns and counts as empty)."""
     out: dict[str, dict[str, Any]] = {}
     d = results_dir(mode)
     for path in sorted(d.glob("ch*.json")) if d.is_dir() else []:
-        out.update(json.loads(path.read_text(encoding="utf-8")))
+        out.update(_read_results_file(path))
     return out
 
 
@@ -300,7 +396,7 @@ def compare(
 
     ``ids`` are glob patterns (``"tab4.1.*"``); ``chapter`` keeps rows of that chapter.
     """
-    rows = load_reported()
+    rows = _reported()
     results = load_results(mode)
     records = []
     for ref in rows.values():
