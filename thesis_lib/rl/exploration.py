@@ -20,21 +20,24 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib import validation
+
 
 def _as_q(q: ArrayLike) -> tuple[NDArray[np.float64], bool]:
-    qa = np.asarray(q, dtype=float)
-    if qa.ndim not in (1, 2) or qa.shape[-1] < 1:
-        raise ValueError(f"Q-values must have shape (A,) or (B, A) with A >= 1, got {qa.shape}")
-    if not np.all(np.isfinite(qa)):
-        raise ValueError("Q-values must be finite (got NaN or inf)")
+    qa = validation.finite_array("q (Q-values)", q, ndim=(1, 2))
+    if qa.shape[-1] < 1:
+        raise ValueError(f"q (Q-values) must have shape (A,) or (B, A) with A >= 1, got {qa.shape}")
     return np.atleast_2d(qa), qa.ndim == 1
 
 
-def _check_prob(name: str, p: float) -> float:
-    p = float(p)
-    if not 0.0 <= p <= 1.0:
-        raise ValueError(f"{name} must be a probability in [0, 1], got {p}")
-    return p
+def _check_rng(rng) -> np.random.Generator:
+    if not isinstance(rng, np.random.Generator):
+        raise TypeError(f"rng must be a numpy.random.Generator (np.random.default_rng(seed)), got {type(rng).__name__}")
+    return rng
+
+
+def _last_tried(last_tried: ArrayLike) -> NDArray[np.float64]:
+    return validation.finite_array("last_tried", last_tried, allow_neginf=True)  # -inf / -1: never tried
 
 
 def _out(a: NDArray[np.int64], single: bool):
@@ -45,13 +48,13 @@ def greedy(q: ArrayLike, rng: np.random.Generator):
     """Greedy action (eq 5.4) with uniform random tie-breaking."""
     qa, single = _as_q(q)
     best = qa == qa.max(axis=1, keepdims=True)
-    noise = np.where(best, rng.random(qa.shape), -1.0)
+    noise = np.where(best, _check_rng(rng).random(qa.shape), -1.0)
     return _out(np.argmax(noise, axis=1), single)
 
 
 def pseudo_stochastic(q: ArrayLike, P: float, rng: np.random.Generator):
     """Best action with probability ``P``, otherwise a uniformly random action (§5.2.3)."""
-    P = _check_prob("P (probability of the greedy action)", P)
+    P = validation.probability("P (probability of the greedy action)", P)
     qa, single = _as_q(q)
     g = np.atleast_1d(greedy(qa, rng))
     rand = rng.integers(0, qa.shape[1], size=qa.shape[0])
@@ -61,13 +64,15 @@ def pseudo_stochastic(q: ArrayLike, P: float, rng: np.random.Generator):
 
 def epsilon_greedy(q: ArrayLike, epsilon: float, rng: np.random.Generator):
     """Random action with probability ``epsilon``, else greedy (pseudo-stochastic with ``P = 1 − ε``)."""
-    epsilon = _check_prob("epsilon (probability of a random action)", epsilon)
+    epsilon = validation.probability("epsilon (probability of a random action)", epsilon)
     return pseudo_stochastic(q, 1.0 - epsilon, rng)
 
 
 def least_recent(last_tried: ArrayLike):
     """Index of the least recently tried action per row (``-1`` or ``-inf`` = never tried; ties → lowest)."""
-    lt = np.asarray(last_tried, dtype=float)
+    lt = _last_tried(last_tried)
+    if lt.ndim not in (1, 2) or lt.shape[-1] < 1:
+        raise ValueError(f"last_tried must have shape (A,) or (B, A) with A >= 1, got {lt.shape}")
     single = lt.ndim == 1
     return _out(np.argmin(np.atleast_2d(lt), axis=1), single)
 
@@ -78,9 +83,9 @@ def pseudo_exhaustive(q: ArrayLike, last_tried: ArrayLike, P: float, rng: np.ran
     ``last_tried`` has the shape of ``q`` and holds, per action, the time step it was last chosen in this
     state (``-1`` if never). The caller updates it after choosing (see :class:`~thesis_lib.rl.qlearning.QLearner`).
     """
-    P = _check_prob("P (probability of the greedy action)", P)
+    P = validation.probability("P (probability of the greedy action)", P)
     qa, single = _as_q(q)
-    lt = np.atleast_2d(np.asarray(last_tried, dtype=float))
+    lt = np.atleast_2d(_last_tried(last_tried))
     if lt.shape != qa.shape:
         raise ValueError(f"last_tried must have the shape of q {qa.shape}, got {lt.shape}")
     g = np.atleast_1d(greedy(qa, rng))
@@ -95,9 +100,7 @@ def boltzmann_probs(q: ArrayLike, T: float) -> NDArray[np.float64]:
     Computed stably (max subtracted). ``T`` must be > 0; as ``T → 0`` the distribution tends to uniform
     over the maximising actions (greedy), as ``T → ∞`` to uniform over all actions.
     """
-    T = float(T)
-    if not np.isfinite(T) or T <= 0:
-        raise ValueError(f"temperature T must be finite and > 0, got {T}")
+    T = validation.positive("T (temperature)", T)
     qa, single = _as_q(q)
     z = (qa - qa.max(axis=1, keepdims=True)) / T
     e = np.exp(z)
@@ -109,6 +112,6 @@ def boltzmann(q: ArrayLike, T: float, rng: np.random.Generator):
     """Sample an action from the Boltzmann distribution (eq 5.5, corrected)."""
     p = np.atleast_2d(boltzmann_probs(q, T))
     single = np.asarray(q).ndim == 1
-    u = rng.random((p.shape[0], 1))
+    u = _check_rng(rng).random((p.shape[0], 1))
     a = (np.cumsum(p, axis=1) < u).sum(axis=1)
     return _out(np.minimum(a, p.shape[1] - 1), single)

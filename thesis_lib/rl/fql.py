@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib import validation
 from thesis_lib.rl.fuzzy_sets import RuleBase
 
 EXPLORATIONS = ("epsilon_greedy", "pseudo_stochastic", "pseudo_exhaustive")
@@ -62,17 +63,17 @@ class FuzzyQLearner:
                  seed: int | np.random.Generator | None = None) -> None:
         if not isinstance(rule_base, RuleBase):
             raise TypeError(f"rule_base must be a RuleBase, got {type(rule_base).__name__}")
-        acts = np.asarray(actions, dtype=float)
+        acts = validation.finite_array("actions", actions, ndim=(1, 2))
         if acts.ndim == 1:
             acts = acts[:, None]
-        if acts.ndim != 2 or acts.shape[0] < 1 or not np.all(np.isfinite(acts)):
+        if acts.shape[0] < 1 or acts.shape[1] < 1:
             raise ValueError(f"actions must be a finite (J,) or (J, dim) array with J >= 1, got shape {np.shape(actions)}")
-        if exploration not in EXPLORATIONS:
-            raise ValueError(f"exploration must be one of {EXPLORATIONS}, got {exploration!r}")
+        validation.table_size("the q table (rules × actions)", rule_base.n_rules, acts.shape[0])
+        validation.choice("exploration", exploration, EXPLORATIONS)
         for name, v, lo_open in (("gamma", gamma, False), ("beta", beta, True), ("epsilon", epsilon, False),
                                  ("P", P, False)):
-            if not ((0.0 < v <= 1.0) if lo_open else (0.0 <= v <= 1.0)):
-                raise ValueError(f"{name} must lie in {'(0, 1]' if lo_open else '[0, 1]'}, got {v}")
+            validation.probability(name, v, low_open=lo_open)
+        q_init, crisp = validation.finite("q_init", q_init), validation.flag("crisp", crisp)
         self.rule_base = rule_base
         self.actions = acts
         self.n_rules, self.n_actions = rule_base.n_rules, acts.shape[0]
@@ -83,7 +84,7 @@ class FuzzyQLearner:
         self.last_tried = np.full((self.n_rules, self.n_actions), -1.0)
         self.clock = 0
         self.n_updates = 0
-        self.rng = np.random.default_rng(seed)
+        self.rng = validation.rng("seed", seed)
 
     # ------------------------------------------------------------------ strengths
     def strengths(self, s: ArrayLike) -> NDArray[np.float64]:
@@ -99,11 +100,11 @@ class FuzzyQLearner:
     # ------------------------------------------------------------------ acting
     def select(self, s: ArrayLike, explore: bool = True) -> FQLChoice:
         """Elect local actions in the active rules and combine them into the global action (eqs 5.6–5.8)."""
-        s = np.asarray(s, dtype=float)
+        s = validation.finite_array("s (state)", s, shape=(self.rule_base.n_inputs,))
         alpha = self.strengths(s)
         q = self.q
         best = q == q.max(axis=1, keepdims=True)
-        if explore:
+        if validation.flag("explore", explore):
             g = np.argmax(np.where(best, self.rng.random(q.shape), -1.0), axis=1)
             p_greedy = 1.0 - self.epsilon if self.exploration == "epsilon_greedy" else self.P
             explore_mask = self.rng.random(self.n_rules) >= p_greedy
@@ -135,7 +136,9 @@ class FuzzyQLearner:
     def td_error(self, choice: FQLChoice, r: float, s2: ArrayLike, done: bool,
                  alpha2: NDArray[np.float64] | None = None) -> float:
         """``ΔQ`` of eq 5.9 (β included) with the current q table (``alpha2`` = α(s′) if already known)."""
-        if done:
+        if not isinstance(choice, FQLChoice):
+            raise TypeError(f"choice must be the FQLChoice returned by select(), got {type(choice).__name__}")
+        if validation.flag("done", done):
             v = 0.0
         else:
             a2 = self.strengths(np.asarray(s2, dtype=float)) if alpha2 is None else alpha2
@@ -145,9 +148,12 @@ class FuzzyQLearner:
 
     def update(self, choice: FQLChoice, r: float, s2: ArrayLike, done: bool) -> float:
         """Apply eqs 5.9–5.10; returns ``ΔQ``."""
-        if not np.isfinite(r):
-            raise ValueError(f"reward must be finite, got {r}")
+        r = validation.finite("r (reward)", r)
+        s2 = validation.finite_array("s2 (next state)", s2, shape=(self.rule_base.n_inputs,))
         dq = self.td_error(choice, r, s2, done)
+        if not np.isfinite(dq):
+            raise ValueError(f"r (reward) = {r!r} made the q table overflow (ΔQ not finite); q was left unchanged: "
+                             "rescale the rewards")
         self.q[np.arange(self.n_rules), choice.local] += dq * choice.alpha
         self.n_updates += 1
         return dq

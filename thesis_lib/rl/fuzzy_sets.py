@@ -19,6 +19,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib import validation
+
 
 class TriangularPartition:
     """A 1-D fuzzy partition of unity made of triangular MFs with the given (strictly increasing) centres.
@@ -32,7 +34,7 @@ class TriangularPartition:
     """
 
     def __init__(self, centres: ArrayLike, name: str = "") -> None:
-        c = np.asarray(centres, dtype=float)
+        c = validation.finite_array("centres", centres)
         if c.ndim != 1 or c.size < 2:
             raise ValueError(f"centres must be a 1-D sequence of at least 2 values, got shape {c.shape}")
         if not np.all(np.isfinite(c)):
@@ -45,9 +47,9 @@ class TriangularPartition:
     @classmethod
     def uniform(cls, low: float, high: float, n: int, name: str = "") -> TriangularPartition:
         """``n`` ≥ 2 equally spaced triangular MFs with centres from ``low`` to ``high``."""
-        if not isinstance(n, (int, np.integer)) or n < 2:
-            raise ValueError(f"n (number of membership functions) must be an int >= 2, got {n!r}")
-        if not (np.isfinite(low) and np.isfinite(high)) or high <= low:
+        n = validation.integer("n (number of membership functions)", n, minimum=2, maximum=10**7)
+        low, high = validation.finite("low", low), validation.finite("high", high)
+        if high <= low:
             raise ValueError(f"need finite low < high, got low={low}, high={high}")
         return cls(np.linspace(low, high, int(n)), name=name)
 
@@ -69,9 +71,7 @@ class TriangularPartition:
 
         Inputs are clipped to ``[centres[0], centres[-1]]`` (shoulder MFs at both ends).
         """
-        xa = np.asarray(x, dtype=float)
-        if not np.all(np.isfinite(xa)):
-            raise ValueError(f"membership input{' ' + self.name if self.name else ''} must be finite")
+        xa = validation.finite_array(f"membership input x{' (' + self.name + ')' if self.name else ''}", x)
         c = self.centres
         flat = np.minimum(np.maximum(xa.ravel(), c[0]), c[-1])
         # index k of the interval [c_k, c_{k+1}] containing x (the last interval includes its right end)
@@ -94,6 +94,8 @@ class RuleBase:
     """
 
     def __init__(self, partitions: Sequence[TriangularPartition]) -> None:
+        if isinstance(partitions, TriangularPartition) or not isinstance(partitions, Sequence):
+            raise TypeError(f"partitions must be a sequence of TriangularPartition, got {type(partitions).__name__}")
         parts = list(partitions)
         if not parts:
             raise ValueError("partitions must hold at least one TriangularPartition")
@@ -102,7 +104,7 @@ class RuleBase:
                 raise TypeError(f"partitions must be TriangularPartition objects, got {type(p).__name__}")
         self.partitions = parts
         self.shape = tuple(p.n for p in parts)
-        self.n_rules = int(np.prod(self.shape))
+        self.n_rules = validation.table_size("the rule base (product of the partition sizes)", *self.shape)
         self.n_inputs = len(parts)
 
     @property
@@ -118,7 +120,7 @@ class RuleBase:
 
         Returns shape ``(n_rules,)`` or ``(M, n_rules)``; rows sum to one.
         """
-        sa = np.asarray(s, dtype=float)
+        sa = validation.finite_array("s (state)", s, ndim=(1, 2))
         single = sa.ndim == 1
         sa = np.atleast_2d(sa)
         if sa.ndim != 2 or sa.shape[1] != self.n_inputs:

@@ -41,7 +41,7 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
-from thesis_lib import config
+from thesis_lib import config, validation
 
 OBSTACLE_CHARS = frozenset("xX#\u0445")
 FREE_CHARS = frozenset(". ")
@@ -108,13 +108,16 @@ class GridWorld(gym.Env):
             raise ValueError(f"reward must be one of {REWARDS}, got {reward!r}")
         if crash not in CRASH_MODES:
             raise ValueError(f"crash must be one of {CRASH_MODES}, got {crash!r}")
-        if not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
-            raise ValueError(f"max_steps must be an int >= 1, got {max_steps!r}")
+        max_steps = validation.integer("max_steps", max_steps, minimum=1)
         if render_mode not in (None, "ansi"):
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
-        self.wall = np.asarray(wall, dtype=bool)
+        w = np.asarray(wall)
+        if w.dtype.kind not in "biu" or w.ndim != 2 or w.size == 0:
+            raise ValueError(f"wall must be a non-empty 2-D array of booleans (True = obstacle), got {_kind(wall)}")
+        validation.table_size("the map (wall)", *w.shape, limit=10**6)
+        self.wall = w.astype(bool)
         self.H, self.W = self.wall.shape
-        self.start_xy, self.goal_xy = tuple(start), tuple(goal)
+        self.start_xy, self.goal_xy = (_cell(name, xy) for name, xy in (("start", start), ("goal", goal)))
         for name, xy in (("start", self.start_xy), ("goal", self.goal_xy)):
             if self._blocked(*xy):
                 raise ValueError(f"{name} {xy} lies on an obstacle or outside the {self.W}×{self.H} map")
@@ -135,7 +138,13 @@ class GridWorld(gym.Env):
     @classmethod
     def from_text(cls, text: str | Path, *, extra_obstacle_chars: str = "", **kwargs: Any) -> GridWorld:
         """Build from map text (or a path to a map file); see the module docstring for the format."""
+        if isinstance(text, str) and "\n" not in text and not set(text) <= _MAP_CHARS | set(extra_obstacle_chars):
+            text = Path(text)  # one line that is no map row: a file name
+            if not text.is_file():
+                raise ValueError(f"text {str(text)!r} is neither map text nor an existing map file")
         if isinstance(text, Path):
+            if not text.is_file():
+                raise ValueError(f"text: no map file {str(text)!r}")
             text = text.read_text(encoding="utf-8")
         if not isinstance(text, str):
             raise TypeError(f"text must be a str or pathlib.Path, got {type(text).__name__}")
@@ -145,11 +154,12 @@ class GridWorld(gym.Env):
     # ------------------------------------------------------------------ geometry
     def index(self, x: int, y: int) -> int:
         """Cell index of thesis coordinates ``(x, y)``."""
+        x, y = validation.integer("x", x, 1, self.W), validation.integer("y", y, 1, self.H)
         return (self.H - y) * self.W + (x - 1)
 
     def xy(self, s: int) -> tuple[int, int]:
         """Thesis coordinates ``(x, y)`` of cell index ``s``."""
-        r, c = divmod(int(s), self.W)
+        r, c = divmod(validation.index("s", s, self.H * self.W, "cell"), self.W)
         return c + 1, self.H - r
 
     def _blocked(self, x: int, y: int) -> bool:
@@ -201,7 +211,7 @@ class GridWorld(gym.Env):
     # ------------------------------------------------------------------ BFS
     def bfs_distances(self, source: int | None = None) -> NDArray[np.int64]:
         """Number of moves from ``source`` (default: start) to every cell; −1 where unreachable."""
-        src = self.start if source is None else int(source)
+        src = self.start if source is None else validation.index("source", source, self.n_states, "cell")
         dist = np.full(self.n_states, -1, dtype=np.int64)
         dist[src] = 0
         queue = deque([src])
@@ -239,10 +249,8 @@ class GridWorld(gym.Env):
     def greedy_path(self, Q: NDArray[np.float64], max_len: int | None = None) -> list[tuple[int, int]]:
         """Follow ``argmax_a Q[s, a]`` (lowest index on ties) from the start; stops at the goal, on a revisit
         (a loop) or after ``max_len`` moves (default: number of cells)."""
-        Q = np.asarray(Q, dtype=float)
-        if Q.shape != (self.n_states, 4):
-            raise ValueError(f"Q must have shape ({self.n_states}, 4), got {Q.shape}")
-        max_len = self.n_states if max_len is None else int(max_len)
+        Q = validation.finite_array("Q", Q, shape=(self.n_states, 4))
+        max_len = self.n_states if max_len is None else validation.integer("max_len", max_len, minimum=0)
         s, path, seen = self.start, [self.start], {self.start}
         for _ in range(max_len):
             a = int(np.argmax(Q[s]))
@@ -259,9 +267,13 @@ class GridWorld(gym.Env):
     def path_return(self, path: list[tuple[int, int]]) -> float:
         """Undiscounted reward sum of following ``path`` (list of adjacent free cells)."""
         total = 0.0
-        for (x0, y0), (x1, y1) in zip(path[:-1], path[1:]):
+        moves = [tuple(m) for m in MOVES]
+        for k, ((x0, y0), (x1, y1)) in enumerate(zip(path[:-1], path[1:])):
             move = (x1 - x0, y1 - y0)
-            a = [tuple(m) for m in MOVES].index(move)
+            if move not in moves:
+                raise ValueError(f"path[{k}] -> path[{k + 1}] ({(x0, y0)} -> {(x1, y1)}) is not a single move "
+                                 f"to a neighbouring cell")
+            a = moves.index(move)
             total += float(self.reward_table[self.index(x0, y0), a])
         return total
 
@@ -296,6 +308,21 @@ class GridWorld(gym.Env):
                     "x" if self.wall[r, c] else ".")
             rows.append(line)
         return "\n".join(rows)
+
+
+_MAP_CHARS = OBSTACLE_CHARS | FREE_CHARS | START_CHARS | GOAL_CHARS | {"\r"}
+
+
+def _kind(value: Any) -> str:
+    shape = getattr(value, "shape", None)
+    return f"{type(value).__name__}" + (f" of shape {shape}" if shape is not None else "")
+
+
+def _cell(name: str, xy: Any) -> tuple[int, int]:
+    """A cell ``(x, y)`` of two integers (the range is checked against the map by the caller)."""
+    if isinstance(xy, (str, bytes)) or not hasattr(xy, "__len__") or len(xy) != 2:
+        raise ValueError(f"{name} must be a cell (x, y) of two integers, got {xy!r}")
+    return validation.integer(f"{name}[0] (x)", xy[0]), validation.integer(f"{name}[1] (y)", xy[1])
 
 
 def load_fig5_4(path: Path | None = None, **kwargs: Any) -> GridWorld:

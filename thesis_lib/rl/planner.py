@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib import validation
 from thesis_lib.rl.fql import FuzzyQLearner
 from thesis_lib.rl.fuzzy_sets import RuleBase, TriangularPartition
 from thesis_lib.rl.sofql import SemiOnlineFQL
@@ -68,19 +69,24 @@ class FootstepPlanner:
                  P: float = 0.9, n_length: int = 5, n_time: int = 5, density: float = 0.05,
                  max_db: int | None = 2000, n_height_mf: int = 11, actions: ArrayLike | None = None,
                  seed: int | np.random.Generator | None = None) -> None:
-        if learner not in LEARNERS:
-            raise ValueError(f"learner must be one of {LEARNERS}, got {learner!r}")
+        if not isinstance(cfg, StepOverConfig):
+            raise TypeError(f"cfg must be a StepOverConfig, got {type(cfg).__name__}")
+        validation.choice("learner", learner, LEARNERS)
+        for name, n in (("n_d", n_d), ("n_v", n_v), ("n_height_mf", n_height_mf)):
+            validation.integer(name, n, minimum=2, maximum=10_000)
+        for name, n in (("n_length", n_length), ("n_time", n_time)):
+            validation.integer(name, n, minimum=1, maximum=10_000)
         self.cfg = cfg
-        self.rng = np.random.default_rng(seed)
-        d_max = float(cfg.d0 if d_max is None else d_max)
-        v_max = float(cfg.velocity.vmax if v_max is None else v_max)
+        self.rng = validation.rng("seed", seed)
+        d_max = validation.positive("d_max (m)", cfg.d0 if d_max is None else d_max)
+        v_max = validation.positive("v_max (m/s)", cfg.velocity.vmax if v_max is None else v_max, strict=False)
         self.rule_base = RuleBase([TriangularPartition.uniform(0.0, d_max, n_d, name="d_o"),
                                    TriangularPartition.uniform(0.0, max(v_max, 1e-6), n_v, name="v_o")])
         if actions is None:
             acts = discrete_actions(cfg.with_(mode="length" if cfg.mode == "length" else "length_time"),
                                     n_length, n_time)
         else:
-            acts = np.atleast_2d(np.asarray(actions, dtype=float))
+            acts = np.atleast_2d(validation.finite_array("actions", actions, ndim=(1, 2), min_size=1))
             if acts.shape[0] == 1 and acts.shape[1] > 1 and cfg.action_dim == 1:
                 acts = acts.T
         self.step_dim = 1 if cfg.mode == "length" else 2
@@ -120,7 +126,7 @@ class FootstepPlanner:
 
     def act(self, obs: ArrayLike, explore: bool = True) -> tuple[NDArray[np.float64], dict[str, Any]]:
         """Action for one observation, plus what the learners need for their updates."""
-        obs = np.asarray(obs, dtype=float)
+        obs = validation.finite_array("obs (d_o, v_o)", obs, shape=(2,))
         ch = self.step_learner.select(obs, explore=explore)
         a = np.clip(ch.action, self.cfg.action_low[: self.step_dim], self.cfg.action_high[: self.step_dim])
         extra: dict[str, Any] = {"step": ch, "height": None}
@@ -136,7 +142,9 @@ class FootstepPlanner:
 
     def greedy_actions(self, obs: ArrayLike) -> NDArray[np.float64]:
         """Greedy actions for a batch of observations ``(M, 2)`` → ``(M, action_dim)``."""
-        o = np.atleast_2d(np.asarray(obs, dtype=float))
+        o = np.atleast_2d(validation.finite_array("obs (d_o, v_o)", obs, ndim=(1, 2)))
+        if o.shape[1] != 2:
+            raise ValueError(f"obs must have shape (2,) or (M, 2) (d_o, v_o), got {np.shape(obs)}")
         a = self.step_learner.greedy_actions(o)
         a = np.clip(a, self.cfg.action_low[: self.step_dim], self.cfg.action_high[: self.step_dim])
         if self.height_learner is None:
@@ -153,9 +161,10 @@ class FootstepPlanner:
     def train(self, n_episodes: int, env: StepOverEnv | None = None, log: TrainingLog | None = None,
               progress: bool = False) -> TrainingLog:
         """Run ``n_episodes`` learning episodes (exploring) on ``env`` (default: a fresh env of ``cfg``)."""
-        if not isinstance(n_episodes, (int, np.integer)) or n_episodes < 0:
-            raise ValueError(f"n_episodes must be an int >= 0, got {n_episodes!r}")
+        n_episodes = validation.integer("n_episodes", n_episodes, minimum=0)
         env = StepOverEnv(self.cfg) if env is None else env
+        if not isinstance(env, StepOverEnv):
+            raise TypeError(f"env must be a StepOverEnv, got {type(env).__name__}")
         log = TrainingLog() if log is None else log
         t0 = time.perf_counter()
         it = range(int(n_episodes))
@@ -209,15 +218,20 @@ def evaluate(planner: FootstepPlanner, velocities: ArrayLike | None = None, n: i
     ``velocities``: episode speed parameters (e.g. the 1000 uniform test speeds of §5.8a); if omitted
     they are drawn from the config's velocity law. ``cfg`` defaults to the planner's.
     """
+    if not isinstance(planner, FootstepPlanner):
+        raise TypeError(f"planner must be a FootstepPlanner, got {type(planner).__name__}")
     cfg = planner.cfg if cfg is None else cfg
-    rng = np.random.default_rng(seed)
+    if not isinstance(cfg, StepOverConfig):
+        raise TypeError(f"cfg must be a StepOverConfig, got {type(cfg).__name__}")
+    rng = validation.rng("seed", seed)
     law = cfg.velocity
     if velocities is None:
+        n = validation.integer("n (test episodes)", n, minimum=1, maximum=10**7)
         param = np.asarray(law.episode(rng, n), dtype=float)
     else:
-        param = np.asarray(velocities, dtype=float).ravel()
-        if np.any(~np.isfinite(param)) or np.any(param < 0):
-            raise ValueError("velocities must be finite and >= 0")
+        param = validation.finite_array("velocities (m/s)", velocities, min_size=1).ravel()
+        if param.size > 10**7 or np.any(param < 0):
+            raise ValueError("velocities must be >= 0 (at most 1e7 of them)")
     N = param.shape[0]
     x_rear = np.zeros(N)
     x_front = np.zeros(N)

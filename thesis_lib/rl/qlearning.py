@@ -18,18 +18,10 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
+from thesis_lib import validation
 from thesis_lib.rl import exploration as xp
 
 EXPLORATIONS = ("pseudo_stochastic", "pseudo_exhaustive", "boltzmann", "epsilon_greedy", "greedy")
-
-
-def _check_rate(name: str, v: float, low_open: bool = False) -> float:
-    v = float(v)
-    ok = (0.0 < v <= 1.0) if low_open else (0.0 <= v <= 1.0)
-    if not ok:
-        rng = "(0, 1]" if low_open else "[0, 1]"
-        raise ValueError(f"{name} must lie in {rng}, got {v}")
-    return v
 
 
 def q_update(Q: NDArray[np.float64], s: int, a: int, r: float, s2: int, done: bool,
@@ -57,27 +49,25 @@ class QLearner:
     def __init__(self, n_states: int, n_actions: int, *, gamma: float = 0.9, beta: float = 1.0,
                  exploration: str = "pseudo_stochastic", P: float = 0.9, epsilon: float = 0.1,
                  T: float = 1.0, q_init: float = 0.0, seed: int | np.random.Generator | None = None) -> None:
-        if n_states < 1 or n_actions < 1:
-            raise ValueError(f"n_states and n_actions must be >= 1, got {n_states}, {n_actions}")
-        if exploration not in EXPLORATIONS:
-            raise ValueError(f"exploration must be one of {EXPLORATIONS}, got {exploration!r}")
-        self.gamma = _check_rate("gamma", gamma)
-        self.beta = _check_rate("beta", beta, low_open=True)
-        self.P = _check_rate("P", P)
-        self.epsilon = _check_rate("epsilon", epsilon)
-        if T <= 0:
-            raise ValueError(f"T (temperature) must be > 0, got {T}")
-        self.T = float(T)
-        self.exploration = exploration
-        self.Q = np.full((n_states, n_actions), float(q_init))
-        self.last_tried = np.full((n_states, n_actions), -1.0)
+        self.n_states = validation.integer("n_states", n_states, minimum=1)
+        self.n_actions = validation.integer("n_actions", n_actions, minimum=1)
+        validation.table_size("the Q table (n_states × n_actions)", self.n_states, self.n_actions)
+        self.exploration = validation.choice("exploration", exploration, EXPLORATIONS)
+        self.gamma = validation.probability("gamma", gamma)
+        self.beta = validation.probability("beta", beta, low_open=True)
+        self.P = validation.probability("P", P)
+        self.epsilon = validation.probability("epsilon", epsilon)
+        self.T = validation.positive("T (temperature)", T)
+        self.Q = np.full((self.n_states, self.n_actions), validation.finite("q_init", q_init))
+        self.last_tried = np.full((self.n_states, self.n_actions), -1.0)
         self.t = 0
-        self.rng = np.random.default_rng(seed)
+        self.rng = validation.rng("seed", seed)
 
     def select(self, s: int, explore: bool = True) -> int:
         """Choose an action in state ``s`` (greedy if ``explore`` is False)."""
+        s = validation.index("s", s, self.Q.shape[0], "state")
         q = self.Q[s]
-        rule = self.exploration if explore else "greedy"
+        rule = self.exploration if validation.flag("explore", explore) else "greedy"
         if rule == "greedy":
             a = xp.greedy(q, self.rng)
         elif rule == "pseudo_stochastic":
@@ -93,8 +83,18 @@ class QLearner:
         return int(a)
 
     def update(self, s: int, a: int, r: float, s2: int, done: bool) -> float:
-        """Eq 5.2 update; returns the TD error."""
-        return q_update(self.Q, s, a, r, s2, done, self.gamma, self.beta)
+        """Eq 5.2 update; returns the TD error. Raises ValueError (Q unchanged) if it would overflow."""
+        S, A = self.Q.shape
+        s, s2 = validation.index("s", s, S, "state"), validation.index("s2", s2, S, "state")
+        a = validation.index("a", a, A, "action")
+        r, done = validation.finite("r (reward)", r), validation.flag("done", done)
+        old = self.Q[s, a]
+        delta = q_update(self.Q, s, a, r, s2, done, self.gamma, self.beta)
+        if not (np.isfinite(delta) and np.isfinite(self.Q[s, a])):
+            self.Q[s, a] = old
+            raise ValueError(f"r (reward) = {r!r} made Q(s, a) overflow (not finite); the Q table was left "
+                             "unchanged: rescale the rewards")
+        return delta
 
 
 # ---------------------------------------------------------------------------- batch of grid agents
@@ -134,14 +134,17 @@ def run_grid_batch(grid, *, n_agents: int, n_episodes: int, max_steps: int = 100
     """
     if exploration not in EXPLORATIONS:
         raise ValueError(f"exploration must be one of {EXPLORATIONS}, got {exploration!r}")
-    for name, v in (("n_agents", n_agents), ("n_episodes", n_episodes), ("max_steps", max_steps)):
-        if not isinstance(v, (int, np.integer)) or v < 1:
-            raise ValueError(f"{name} must be an int >= 1, got {v!r}")
-    gamma, P, epsilon = _check_rate("gamma", gamma), _check_rate("P", P), _check_rate("epsilon", epsilon)
-    beta = _check_rate("beta", beta, low_open=True)
-    if T <= 0:
-        raise ValueError(f"T (temperature) must be > 0, got {T}")
-    rng = np.random.default_rng(seed)
+    if not all(hasattr(grid, k) for k in ("next_state", "reward_table", "crash_table", "done_table", "start")):
+        raise TypeError(f"grid must be a GridWorld (with its transition tables), got {type(grid).__name__}")
+    n_agents, n_episodes, max_steps = (validation.integer(name, v, minimum=1) for name, v in (
+        ("n_agents", n_agents), ("n_episodes", n_episodes), ("max_steps", max_steps)))
+    validation.table_size("the Q tables (n_agents × states × actions)", n_agents, *grid.next_state.shape)
+    validation.table_size("the statistics (n_agents × n_episodes)", n_agents, n_episodes)
+    gamma, P, epsilon = (validation.probability(k, v) for k, v in (("gamma", gamma), ("P", P), ("epsilon", epsilon)))
+    beta = validation.probability("beta", beta, low_open=True)
+    T, q_init = validation.positive("T (temperature)", T), validation.finite("q_init", q_init)
+    track_greedy = validation.flag("track_greedy", track_greedy)
+    rng = validation.rng("seed", seed)
     B, E = int(n_agents), int(n_episodes)
     S, A = grid.next_state.shape
     nxt, rew, crash, done_t = grid.next_state, grid.reward_table, grid.crash_table, grid.done_table
@@ -258,11 +261,14 @@ def watkins_q_lambda(env: gym.Env, *, n_episodes: int, lam: float = 0.9, gamma: 
     """
     if not isinstance(env.observation_space, gym.spaces.Discrete) or not isinstance(env.action_space, gym.spaces.Discrete):
         raise TypeError("watkins_q_lambda needs Discrete observation and action spaces")
-    lam = _check_rate("lam (trace decay λ)", lam)
-    gamma = _check_rate("gamma", gamma)
-    alpha = _check_rate("alpha (step size)", alpha, low_open=True)
-    epsilon = _check_rate("epsilon", epsilon)
-    rng = np.random.default_rng(seed)
+    lam = validation.probability("lam (trace decay λ)", lam)
+    gamma = validation.probability("gamma", gamma)
+    alpha = validation.probability("alpha (step size)", alpha, low_open=True)
+    epsilon = validation.probability("epsilon", epsilon)
+    n_episodes = validation.integer("n_episodes", n_episodes, minimum=0)
+    max_steps = validation.integer("max_steps", max_steps, minimum=1)
+    q_init = validation.finite("q_init", q_init)
+    rng = validation.rng("seed", seed)
     S, A = int(env.observation_space.n), int(env.action_space.n)
     Q = np.full((S, A), float(q_init))
     rets = np.zeros(n_episodes)

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib import validation
 from thesis_lib.rl.fql import FQLChoice, FuzzyQLearner
 from thesis_lib.rl.fuzzy_sets import RuleBase
 
@@ -37,13 +38,11 @@ class SampleDatabase:
     """
 
     def __init__(self, density: float, scales: ArrayLike | None = None, max_size: int | None = None) -> None:
-        density = float(density)
-        if not np.isfinite(density) or density < 0:
-            raise ValueError(f"density must be finite and >= 0, got {density}")
-        if max_size is not None and (not isinstance(max_size, (int, np.integer)) or max_size < 1):
-            raise ValueError(f"max_size must be None or an int >= 1, got {max_size!r}")
+        density = validation.positive("density", density, strict=False)
+        if max_size is not None:
+            validation.integer("max_size", max_size, minimum=1)
         self.density = density
-        self.scales = None if scales is None else np.asarray(scales, dtype=float)
+        self.scales = None if scales is None else validation.finite_array("scales", scales, ndim=1)
         if self.scales is not None and np.any(self.scales <= 0):
             raise ValueError("scales must be > 0")
         self.max_size = max_size
@@ -138,8 +137,7 @@ class SemiOnlineFQL(FuzzyQLearner):
     def __init__(self, rule_base: RuleBase, actions: ArrayLike, *, density: float = 0.05,
                  reward_scale: float = 1.0, max_size: int | None = None, **kwargs: Any) -> None:
         super().__init__(rule_base, actions, **kwargs)
-        if reward_scale <= 0:
-            raise ValueError(f"reward_scale must be > 0, got {reward_scale}")
+        reward_scale = validation.positive("reward_scale", reward_scale)
         s_scale = np.maximum(rule_base.high - rule_base.low, 1e-12)
         a_scale = np.maximum(self.actions.max(axis=0) - self.actions.min(axis=0), 1e-12)
         scales = np.concatenate([s_scale, a_scale, [float(reward_scale)]])
@@ -154,11 +152,15 @@ class SemiOnlineFQL(FuzzyQLearner):
     def update(self, choice: FQLChoice, r: float, s2: ArrayLike, done: bool) -> float:
         """Phases 1–3 of Fig 5.3: store the sample, then sweep the database. Returns the new sample's ΔQ
         (computed before the sweep, comparable with :meth:`FuzzyQLearner.update`)."""
-        if not np.isfinite(r):
-            raise ValueError(f"reward must be finite, got {r}")
-        s2 = np.asarray(s2, dtype=float)
+        r = validation.finite("r (reward)", r)
+        if not isinstance(choice, FQLChoice):
+            raise TypeError(f"choice must be the FQLChoice returned by select(), got {type(choice).__name__}")
+        s2 = validation.finite_array("s2 (next state)", s2, shape=(self.rule_base.n_inputs,))
         alpha2 = self.strengths(s2)
         dq_new = self.td_error(choice, r, s2, done, alpha2=alpha2)
+        if not np.isfinite(dq_new):
+            raise ValueError(f"r (reward) = {r!r} made the q table overflow (ΔQ not finite); nothing was stored: "
+                             "rescale the rewards")
         key = np.concatenate([choice.state, choice.action, [float(r)]])
         idx, w = self._sparse(choice.alpha)
         idx2, w2 = self._sparse(alpha2)
@@ -181,4 +183,8 @@ class SemiOnlineFQL(FuzzyQLearner):
         size = self.q.size
         num = np.bincount(flat, weights=(w * delta[:, None]).ravel(), minlength=size)
         den = np.bincount(flat, weights=w.ravel(), minlength=size)
-        self.q += self.beta * (num / np.maximum(den, 1.0)).reshape(self.q.shape)
+        inc = self.beta * (num / np.maximum(den, 1.0)).reshape(self.q.shape)
+        if not np.all(np.isfinite(inc)):
+            raise ValueError("the database sweep overflowed (a q increment is not finite); q was left unchanged: "
+                             "rescale the rewards")
+        self.q += inc

@@ -46,6 +46,8 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib import validation
+
 MODES = ("length", "length_time", "length_time_height")
 CONTINUE, SUCCESS, CRASH = 0, 1, 2
 OUTCOME_NAMES = {CONTINUE: "continue", SUCCESS: "stepped over", CRASH: "crash"}
@@ -63,9 +65,10 @@ class ConstantVelocity:
     value: float | None = None
 
     def __post_init__(self) -> None:
-        if not (0 <= self.low <= self.high):
+        low, high = validation.finite("low (m/s)", self.low), validation.finite("high (m/s)", self.high)
+        if not (0 <= low <= high):
             raise ValueError(f"need 0 <= low <= high, got low={self.low}, high={self.high}")
-        if self.value is not None and self.value < 0:
+        if self.value is not None and validation.finite("value (m/s)", self.value) < 0:
             raise ValueError(f"value must be >= 0, got {self.value}")
 
     @property
@@ -89,8 +92,9 @@ class RandomStepVelocity:
     spread: float = 0.35
 
     def __post_init__(self) -> None:
-        if self.base < 0 or self.spread < 0:
-            raise ValueError(f"base and spread must be >= 0, got {self.base}, {self.spread}")
+        validation.positive("base (m/s)", self.base, strict=False)
+        validation.positive("spread (m/s)", self.spread, strict=False)
+        validation.finite("base + spread (m/s)", self.base + self.spread)
 
     @property
     def vmax(self) -> float:
@@ -114,8 +118,10 @@ class GaussianVelocity:
     per_step: bool = False
 
     def __post_init__(self) -> None:
-        if self.mean < 0 or self.sigma < 0:
-            raise ValueError(f"mean and sigma must be >= 0, got {self.mean}, {self.sigma}")
+        validation.positive("mean (m/s)", self.mean, strict=False)
+        validation.positive("sigma (m/s)", self.sigma, strict=False)
+        validation.finite("mean + 5 sigma (m/s)", self.mean + 5 * self.sigma)
+        validation.flag("per_step", self.per_step)
 
     @property
     def vmax(self) -> float:
@@ -164,8 +170,17 @@ class StepOverConfig:
     arc_samples: int = 101
 
     def __post_init__(self) -> None:
-        if self.mode not in MODES:
-            raise ValueError(f"mode must be one of {MODES}, got {self.mode!r}")
+        validation.choice("mode", self.mode, MODES)
+        for name in ("d0", "obstacle_length", "obstacle_height", "fixed_time", "default_height", "n_far", "m_close",
+                     "r_far", "r_ready", "r_close", "r_over", "r_crash"):
+            validation.finite(name, getattr(self, name))
+        for name in ("length_range", "time_range", "height_range"):
+            pair = getattr(self, name)
+            if not isinstance(pair, (tuple, list)) or len(pair) != 2:
+                raise ValueError(f"{name} must be a pair (low, high), got {pair!r}")
+            validation.finite(f"{name}[0]", pair[0]), validation.finite(f"{name}[1]", pair[1])
+        validation.integer("max_steps", self.max_steps, minimum=1)
+        validation.integer("arc_samples", self.arc_samples, minimum=3, maximum=100_000)
         if self.d0 <= 0:
             raise ValueError(f"d0 (initial distance, m) must be > 0, got {self.d0}")
         if self.obstacle_length <= 0:
@@ -203,7 +218,7 @@ class StepOverConfig:
 
     def expand_action(self, action: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
         """``(L, T, h)`` arrays from an action batch ``(N, dim)``, filling in the fixed T / default h."""
-        a = np.atleast_2d(np.asarray(action, dtype=float))
+        a = np.atleast_2d(validation.finite_array("action", action, ndim=(0, 1, 2)))
         if a.shape[1] != self.action_dim:
             raise ValueError(f"mode {self.mode!r} needs actions with {self.action_dim} components, got {a.shape[1]}")
         if not np.all(np.isfinite(a)):
@@ -275,6 +290,8 @@ class StepOverEnv(gym.Env):
 
     def __init__(self, config: StepOverConfig | None = None, **overrides: Any) -> None:
         cfg = config if config is not None else StepOverConfig()
+        if not isinstance(cfg, StepOverConfig):
+            raise TypeError(f"config must be a StepOverConfig, got {type(cfg).__name__}")
         if overrides:
             cfg = cfg.with_(**overrides)
         self.cfg = cfg
@@ -296,8 +313,8 @@ class StepOverEnv(gym.Env):
         law = self.cfg.velocity
         param = law.episode(self.np_random)
         if options and "velocity" in options:
-            param = float(options["velocity"])
-            if not np.isfinite(param) or param < 0:
+            param = validation.finite("options['velocity'] (m/s)", options["velocity"])
+            if param < 0:
                 raise ValueError(f"options['velocity'] must be a finite speed >= 0, got {param}")
         v_prev = float(law.step(self.np_random, param))
         self._state = {"x_rear": 0.0, "x_front": 0.0, "x_obs": float(self.cfg.d0), "param": param,
@@ -309,7 +326,7 @@ class StepOverEnv(gym.Env):
         if not self._state:
             raise RuntimeError("call reset() before step()")
         st = self._state
-        L, T, h = self.cfg.expand_action(np.asarray(action, dtype=float).reshape(1, -1))
+        L, T, h = self.cfg.expand_action(validation.finite_array("action", action, ndim=(0, 1)).reshape(1, -1))
         v = float(self.cfg.velocity.step(self.np_random, st["param"]))
         out = transition(self.cfg, [st["x_rear"]], [st["x_front"]], [st["x_obs"]], [v], L, T, h)
         st["x_rear"], st["x_front"], st["x_obs"] = float(out["x_rear"][0]), float(out["x_front"][0]), float(out["x_obs"][0])

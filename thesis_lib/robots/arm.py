@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib import validation
+
 __all__ = [
     "THESIS_LINK_LENGTHS",
     "DHRow",
@@ -61,14 +63,12 @@ class DHRow:
     joint: int | None
 
 
+#: longest link accepted (m): far above any arm, low enough that sums and products of lengths stay finite
+MAX_LENGTH = 1e6
+
+
 def _as_float_array(x: ArrayLike, name: str) -> NDArray[np.float64]:
-    try:
-        arr = np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be array-like of numbers, got {type(x).__name__}") from exc
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite (no NaN/inf), got {arr!r}")
-    return arr
+    return validation.finite_array(name, x)
 
 
 def pinv_2xn(J: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -82,8 +82,7 @@ def dls_inverse(J: NDArray[np.float64], damping: float) -> NDArray[np.float64]:
     It minimises ``‖ẋ − J q̇‖² + λ²‖q̇‖²`` and stays bounded at singular configurations, where the
     pseudo-inverse blows up. ``damping`` is λ (same unit as a length, m).
     """
-    if not np.isfinite(damping) or damping < 0:
-        raise ValueError(f"damping must be a finite number >= 0, got {damping!r}")
+    damping = validation.positive("damping", damping, strict=False)
     if damping == 0:
         return pinv_2xn(J)
     m = J.shape[-2]
@@ -141,8 +140,8 @@ class PlanarArm:
         l = _as_float_array(self.lengths, "lengths")
         if l.ndim != 1 or l.size < 1:
             raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {l.shape}")
-        if np.any(l <= 0):
-            raise ValueError(f"lengths must all be > 0 m, got {l.tolist()}")
+        if np.any(l <= 0) or np.any(l > MAX_LENGTH):
+            raise ValueError(f"lengths must all lie in (0, {MAX_LENGTH:g}] m, got {l.tolist()}")
         object.__setattr__(self, "lengths", tuple(float(v) for v in l))
         object.__setattr__(self, "_l", l)
 
@@ -165,6 +164,8 @@ class PlanarArm:
         q = _as_float_array(q, "q")
         if q.ndim < 1 or q.shape[-1] != self.n_joints:
             raise ValueError(f"q must have shape (..., {self.n_joints}), got {q.shape}")
+        if np.any(np.abs(q) > 1e15):  # beyond this sin/cos of the angle sums carry no information (and overflow)
+            raise ValueError(f"q (joint angles, rad) must lie within ±1e15, got max |q| = {np.abs(q).max():.3g}")
         return q
 
     # ------------------------------------------------------------------ kinematics
@@ -240,6 +241,7 @@ class PlanarArm:
         p = _as_float_array(target, "target")
         if p.shape != (2,):
             raise ValueError(f"target must be a point (X, Z) of shape (2,), got {p.shape}")
+        margin = validation.finite("margin (m)", margin)
         r = float(np.hypot(*p))
         return (self.min_reach + margin) <= r <= (self.max_reach - margin)
 
@@ -275,10 +277,10 @@ class PlanarArm:
         """
         target = _as_float_array(target, "target")
         self.check_reachable(target)
-        if not (np.isfinite(tol) and tol > 0):
-            raise ValueError(f"tol must be a number > 0, got {tol!r}")
-        if not (isinstance(max_iter, int | np.integer) and max_iter >= 1):
-            raise ValueError(f"max_iter must be a positive int, got {max_iter!r}")
+        tol = validation.positive("tol (m)", tol)
+        max_iter = validation.integer("max_iter", max_iter, minimum=1, maximum=10**6)
+        damping = validation.positive("damping", damping, strict=False)
+        null_gain = validation.finite("null_gain", null_gain)
         q = self._check_q(self.default_posture() if q0 is None else q0).astype(float).copy()
         if q.ndim != 1:
             raise ValueError("ik solves one configuration; q0 must have shape (n,)")
@@ -354,12 +356,16 @@ class CircleTrajectory:
         if c.shape != (2,):
             raise ValueError(f"center must be a pair (X, Z) in m, got shape {c.shape}")
         object.__setattr__(self, "center", (float(c[0]), float(c[1])))
-        if not (isinstance(self.radius, int | float | np.floating) and np.isfinite(self.radius) and self.radius > 0):
-            raise ValueError(f"radius must be a finite number > 0 m, got {self.radius!r}")
-        if not (isinstance(self.omega, int | float | np.floating) and np.isfinite(self.omega) and self.omega > 0):
-            raise ValueError(f"omega must be a finite number > 0 rad/s, got {self.omega!r}")
-        period = 2 * np.pi / float(self.omega)
+        radius = validation.positive("radius (m)", self.radius)
+        omega = validation.positive("omega (rad/s)", self.omega)
+        if abs(c).max() + radius > 1e150 or radius * omega > 1e150 or not 1e-150 < omega < 1e150:
+            raise ValueError(f"center, radius and omega must be of moderate size (|center| + radius and "
+                             f"radius·omega ≤ 1e150, 1e-150 < omega < 1e150), got center={self.center}, "
+                             f"radius={radius:g}, omega={omega:g}")
+        period = 2 * np.pi / omega
         dt = period / 400 if self.dt is None else self.dt
+        if self.dt is not None:
+            dt = validation.finite("dt (s)", dt)
         if not (isinstance(dt, int | float | np.floating) and np.isfinite(dt) and 0 < dt <= period / 8):
             raise ValueError(f"dt must be a number in (0, period/8 = {period / 8:.4g}] s, got {self.dt!r}")
         object.__setattr__(self, "dt", float(dt))
@@ -378,25 +384,33 @@ class CircleTrajectory:
 
     def position(self, t: ArrayLike) -> NDArray[np.float64]:
         """Desired end-effector position, shape ``(..., 2)`` (m)."""
-        t = _as_float_array(t, "t")
-        wt = self.omega * t
+        wt = self._phase(t)
         return np.stack([self.center[0] - self.radius * np.cos(wt), self.center[1] + self.radius * np.sin(wt)], -1)
 
     def velocity(self, t: ArrayLike) -> NDArray[np.float64]:
         """Desired end-effector velocity, shape ``(..., 2)`` (m/s)."""
-        t = _as_float_array(t, "t")
-        wt = self.omega * t
+        wt = self._phase(t)
         return self.radius * self.omega * np.stack([np.sin(wt), np.cos(wt)], -1)
+
+    def _phase(self, t: ArrayLike) -> NDArray[np.float64]:
+        wt = self.omega * _as_float_array(t, "t")
+        if np.any(np.abs(wt) > 1e15):
+            raise ValueError(f"t (s) must keep |omega·t| within 1e15 rad, got max |t| = {np.abs(wt).max() / self.omega:.3g} s")
+        return wt
 
     def times(self, n_periods: float = 1.0) -> NDArray[np.float64]:
         """Sample times ``0, Δt, …, N Δt`` covering ``n_periods`` periods (N + 1 samples)."""
-        if not (np.isfinite(n_periods) and n_periods > 0):
-            raise ValueError(f"n_periods must be a number > 0, got {n_periods!r}")
+        n_periods = validation.positive("n_periods", n_periods)
         n = int(round(n_periods * self.steps_per_period))
+        if n > 10**7:
+            raise ValueError(f"n_periods = {n_periods:g} gives {n:.3g} samples, more than 1e7")
         return np.arange(n + 1) * self.dt
 
     def check_reachable(self, arm: PlanarArm, margin: float = 1e-3) -> None:
         """Raise ``ValueError`` if any point of the circle lies outside ``arm``'s workspace annulus."""
+        if not isinstance(arm, PlanarArm):
+            raise TypeError(f"arm must be a PlanarArm, got {type(arm).__name__}")
+        margin = validation.finite("margin (m)", margin)
         d = float(np.hypot(*self.center))
         if d + self.radius > arm.max_reach - margin or max(0.0, d - self.radius) < arm.min_reach + margin:
             raise ValueError(
