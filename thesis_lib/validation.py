@@ -115,6 +115,9 @@ def finite_array(name: str, value: Any, *, ndim: int | tuple[int, ...] | None = 
         raw = np.asarray(value)
     except (TypeError, ValueError) as exc:  # ragged nested sequences
         raise TypeError(f"{name} must be an array of real numbers, got {_describe(value)}") from exc
+    if raw.dtype == object and raw.size and all(
+            isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_)) for v in raw.flat):
+        raw = raw.astype(float)  # e.g. Python integers beyond int64
     if raw.dtype.kind not in "biuf":
         raise TypeError(f"{name} must be an array of real numbers, got {_describe(value)} (dtype {raw.dtype})")
     arr = raw.astype(float, copy=False)

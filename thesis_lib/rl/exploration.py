@@ -102,7 +102,8 @@ def boltzmann_probs(q: ArrayLike, T: float) -> NDArray[np.float64]:
     """
     T = validation.positive("T (temperature)", T)
     qa, single = _as_q(q)
-    z = (qa - qa.max(axis=1, keepdims=True)) / T
+    with np.errstate(over="ignore"):  # a tiny T sends the non-maximal z to -inf: probability 0
+        z = (qa - qa.max(axis=1, keepdims=True)) / T
     e = np.exp(z)
     p = e / e.sum(axis=1, keepdims=True)
     return p[0] if single else p

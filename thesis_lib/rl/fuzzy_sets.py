@@ -39,8 +39,11 @@ class TriangularPartition:
             raise ValueError(f"centres must be a 1-D sequence of at least 2 values, got shape {c.shape}")
         if not np.all(np.isfinite(c)):
             raise ValueError("centres must be finite")
-        if np.any(np.diff(c) <= 0):
-            raise ValueError(f"centres must be strictly increasing, got {c.tolist()}")
+        with np.errstate(over="ignore"):
+            if np.any(np.diff(c) <= 0):
+                raise ValueError(f"centres must be strictly increasing, got {c.tolist()}")
+            if not np.isfinite(c[-1] - c[0]):
+                raise ValueError(f"centres must span a finite range (c[-1] - c[0] overflows), got {c.tolist()}")
         self.centres: NDArray[np.float64] = c
         self.name = name
 
@@ -49,8 +52,8 @@ class TriangularPartition:
         """``n`` ≥ 2 equally spaced triangular MFs with centres from ``low`` to ``high``."""
         n = validation.integer("n (number of membership functions)", n, minimum=2, maximum=10**7)
         low, high = validation.finite("low", low), validation.finite("high", high)
-        if high <= low:
-            raise ValueError(f"need finite low < high, got low={low}, high={high}")
+        if high <= low or not np.isfinite(high - low):
+            raise ValueError(f"need finite low < high with a finite range high - low, got low={low}, high={high}")
         return cls(np.linspace(low, high, int(n)), name=name)
 
     @property
@@ -120,7 +123,7 @@ class RuleBase:
 
         Returns shape ``(n_rules,)`` or ``(M, n_rules)``; rows sum to one.
         """
-        sa = validation.finite_array("s (state)", s, ndim=(1, 2))
+        sa = validation.finite_array("s (state)", s, ndim=(1, 2), min_size=1)
         single = sa.ndim == 1
         sa = np.atleast_2d(sa)
         if sa.ndim != 2 or sa.shape[1] != self.n_inputs:

@@ -104,14 +104,15 @@ class GridWorld(gym.Env):
     def __init__(self, wall: NDArray[np.bool_], start: tuple[int, int], goal: tuple[int, int],
                  reward: str = "eq5.11", crash: str = "stay", max_steps: int = 1000,
                  render_mode: str | None = None) -> None:
-        if reward not in REWARDS:
-            raise ValueError(f"reward must be one of {REWARDS}, got {reward!r}")
-        if crash not in CRASH_MODES:
-            raise ValueError(f"crash must be one of {CRASH_MODES}, got {crash!r}")
+        validation.choice("reward", reward, REWARDS)
+        validation.choice("crash", crash, CRASH_MODES)
         max_steps = validation.integer("max_steps", max_steps, minimum=1)
-        if render_mode not in (None, "ansi"):
+        if render_mode is not None and render_mode != "ansi":
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
-        w = np.asarray(wall)
+        try:
+            w = np.asarray(wall)
+        except (TypeError, ValueError) as exc:  # ragged rows
+            raise ValueError(f"wall must be a non-empty 2-D array of booleans (True = obstacle), got {_kind(wall)}") from exc
         if w.dtype.kind not in "biu" or w.ndim != 2 or w.size == 0:
             raise ValueError(f"wall must be a non-empty 2-D array of booleans (True = obstacle), got {_kind(wall)}")
         validation.table_size("the map (wall)", *w.shape, limit=10**6)
@@ -266,6 +267,9 @@ class GridWorld(gym.Env):
 
     def path_return(self, path: list[tuple[int, int]]) -> float:
         """Undiscounted reward sum of following ``path`` (list of adjacent free cells)."""
+        if isinstance(path, (str, bytes)) or not isinstance(path, (list, tuple)):
+            raise TypeError(f"path must be a list of cells (x, y), got {type(path).__name__}")
+        path = [_cell(f"path[{k}]", xy) for k, xy in enumerate(path)]
         total = 0.0
         moves = [tuple(m) for m in MOVES]
         for k, ((x0, y0), (x1, y1)) in enumerate(zip(path[:-1], path[1:])):

@@ -142,7 +142,7 @@ class FootstepPlanner:
 
     def greedy_actions(self, obs: ArrayLike) -> NDArray[np.float64]:
         """Greedy actions for a batch of observations ``(M, 2)`` → ``(M, action_dim)``."""
-        o = np.atleast_2d(validation.finite_array("obs (d_o, v_o)", obs, ndim=(1, 2)))
+        o = np.atleast_2d(validation.finite_array("obs (d_o, v_o)", obs, ndim=(1, 2), min_size=1))
         if o.shape[1] != 2:
             raise ValueError(f"obs must have shape (2,) or (M, 2) (d_o, v_o), got {np.shape(obs)}")
         a = self.step_learner.greedy_actions(o)

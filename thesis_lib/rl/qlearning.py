@@ -132,8 +132,7 @@ def run_grid_batch(grid, *, n_agents: int, n_episodes: int, max_steps: int = 100
     ``n_episodes``; agents that finish early idle. Uses the grid's transition tables, so the cost per
     lockstep iteration is a handful of array operations of size ``n_agents``.
     """
-    if exploration not in EXPLORATIONS:
-        raise ValueError(f"exploration must be one of {EXPLORATIONS}, got {exploration!r}")
+    validation.choice("exploration", exploration, EXPLORATIONS)
     if not all(hasattr(grid, k) for k in ("next_state", "reward_table", "crash_table", "done_table", "start")):
         raise TypeError(f"grid must be a GridWorld (with its transition tables), got {type(grid).__name__}")
     n_agents, n_episodes, max_steps = (validation.integer(name, v, minimum=1) for name, v in (

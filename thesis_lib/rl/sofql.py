@@ -138,8 +138,11 @@ class SemiOnlineFQL(FuzzyQLearner):
                  reward_scale: float = 1.0, max_size: int | None = None, **kwargs: Any) -> None:
         super().__init__(rule_base, actions, **kwargs)
         reward_scale = validation.positive("reward_scale", reward_scale)
-        s_scale = np.maximum(rule_base.high - rule_base.low, 1e-12)
-        a_scale = np.maximum(self.actions.max(axis=0) - self.actions.min(axis=0), 1e-12)
+        with np.errstate(over="ignore"):
+            s_scale = np.maximum(rule_base.high - rule_base.low, 1e-12)
+            a_scale = np.maximum(self.actions.max(axis=0) - self.actions.min(axis=0), 1e-12)
+        if not (np.all(np.isfinite(s_scale)) and np.all(np.isfinite(a_scale))):
+            raise ValueError("actions (and the rule-base ranges) must span a finite range: max - min overflows")
         scales = np.concatenate([s_scale, a_scale, [float(reward_scale)]])
         self.db = SampleDatabase(density, scales=scales, max_size=max_size)
 

@@ -49,6 +49,8 @@ from numpy.typing import ArrayLike, NDArray
 from thesis_lib import validation
 
 MODES = ("length", "length_time", "length_time_height")
+#: largest distance / speed an observation may hold (float32 reaches 3.4e38)
+FLOAT32_SAFE = 1e30
 CONTINUE, SUCCESS, CRASH = 0, 1, 2
 OUTCOME_NAMES = {CONTINUE: "continue", SUCCESS: "stepped over", CRASH: "crash"}
 
@@ -294,6 +296,12 @@ class StepOverEnv(gym.Env):
             raise TypeError(f"config must be a StepOverConfig, got {type(cfg).__name__}")
         if overrides:
             cfg = cfg.with_(**overrides)
+        if cfg.action_high.max() > FLOAT32_SAFE:
+            raise ValueError(f"length_range, time_range and height_range must stay <= {FLOAT32_SAFE:g} so that the "
+                             f"float32 action space holds them, got {cfg.action_high.tolist()}")
+        if cfg.d0 > FLOAT32_SAFE or cfg.velocity.vmax > FLOAT32_SAFE:
+            raise ValueError(f"d0 (m) and the velocity law's largest speed (m/s) must be <= {FLOAT32_SAFE:g} so that "
+                             f"the float32 observations hold them, got d0={cfg.d0:g}, velocity vmax={cfg.velocity.vmax:g}")
         self.cfg = cfg
         self.action_space = spaces.Box(cfg.action_low.astype(np.float32), cfg.action_high.astype(np.float32),
                                        dtype=np.float32)

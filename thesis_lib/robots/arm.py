@@ -82,7 +82,7 @@ def dls_inverse(J: NDArray[np.float64], damping: float) -> NDArray[np.float64]:
     It minimises ``‖ẋ − J q̇‖² + λ²‖q̇‖²`` and stays bounded at singular configurations, where the
     pseudo-inverse blows up. ``damping`` is λ (same unit as a length, m).
     """
-    damping = validation.positive("damping", damping, strict=False)
+    damping = validation.in_range("damping (m)", damping, 0.0, MAX_LENGTH)
     if damping == 0:
         return pinv_2xn(J)
     m = J.shape[-2]
@@ -160,12 +160,12 @@ class PlanarArm:
         """Inner radius of the workspace, ``max(0, 2 max l − Σ l)`` (m); 0 for the thesis arm."""
         return float(max(0.0, 2.0 * self._l.max() - self._l.sum()))
 
-    def _check_q(self, q: ArrayLike) -> NDArray[np.float64]:
-        q = _as_float_array(q, "q")
+    def _check_q(self, q: ArrayLike, name: str = "q") -> NDArray[np.float64]:
+        q = _as_float_array(q, name)
         if q.ndim < 1 or q.shape[-1] != self.n_joints:
-            raise ValueError(f"q must have shape (..., {self.n_joints}), got {q.shape}")
+            raise ValueError(f"{name} must have shape (..., {self.n_joints}), got {q.shape}")
         if np.any(np.abs(q) > 1e15):  # beyond this sin/cos of the angle sums carry no information (and overflow)
-            raise ValueError(f"q (joint angles, rad) must lie within ±1e15, got max |q| = {np.abs(q).max():.3g}")
+            raise ValueError(f"{name} (joint angles, rad) must lie within ±1e15, got max |q| = {np.abs(q).max():.3g}")
         return q
 
     # ------------------------------------------------------------------ kinematics
@@ -279,12 +279,12 @@ class PlanarArm:
         self.check_reachable(target)
         tol = validation.positive("tol (m)", tol)
         max_iter = validation.integer("max_iter", max_iter, minimum=1, maximum=10**6)
-        damping = validation.positive("damping", damping, strict=False)
+        damping = validation.in_range("damping (m)", damping, 0.0, MAX_LENGTH)
         null_gain = validation.finite("null_gain", null_gain)
-        q = self._check_q(self.default_posture() if q0 is None else q0).astype(float).copy()
+        q = self._check_q(self.default_posture() if q0 is None else q0, "q0").astype(float).copy()
         if q.ndim != 1:
             raise ValueError("ik solves one configuration; q0 must have shape (n,)")
-        home = None if q_home is None else self._check_q(q_home)
+        home = None if q_home is None else self._check_q(q_home, "q_home")
         e = target - self.fk(q)
         err = float(np.linalg.norm(e))
         use_null = home is not None and null_gain != 0.0
@@ -366,6 +366,8 @@ class CircleTrajectory:
         dt = period / 400 if self.dt is None else self.dt
         if self.dt is not None:
             dt = validation.finite("dt (s)", dt)
+            if dt < period * 1e-7:
+                raise ValueError(f"dt must be at least period/1e7 = {period * 1e-7:.3g} s, got {dt!r}")
         if not (isinstance(dt, int | float | np.floating) and np.isfinite(dt) and 0 < dt <= period / 8):
             raise ValueError(f"dt must be a number in (0, period/8 = {period / 8:.4g}] s, got {self.dt!r}")
         object.__setattr__(self, "dt", float(dt))
@@ -393,17 +395,19 @@ class CircleTrajectory:
         return self.radius * self.omega * np.stack([np.sin(wt), np.cos(wt)], -1)
 
     def _phase(self, t: ArrayLike) -> NDArray[np.float64]:
-        wt = self.omega * _as_float_array(t, "t")
-        if np.any(np.abs(wt) > 1e15):
+        with np.errstate(over="ignore"):
+            wt = self.omega * _as_float_array(t, "t")
+        if not np.all(np.abs(wt) <= 1e15):
             raise ValueError(f"t (s) must keep |omega·t| within 1e15 rad, got max |t| = {np.abs(wt).max() / self.omega:.3g} s")
         return wt
 
     def times(self, n_periods: float = 1.0) -> NDArray[np.float64]:
         """Sample times ``0, Δt, …, N Δt`` covering ``n_periods`` periods (N + 1 samples)."""
         n_periods = validation.positive("n_periods", n_periods)
-        n = int(round(n_periods * self.steps_per_period))
-        if n > 10**7:
-            raise ValueError(f"n_periods = {n_periods:g} gives {n:.3g} samples, more than 1e7")
+        samples = n_periods * self.steps_per_period
+        if samples > 10**7:
+            raise ValueError(f"n_periods = {n_periods:g} gives {samples:.3g} samples, more than 1e7")
+        n = int(round(samples))
         return np.arange(n + 1) * self.dt
 
     def check_reachable(self, arm: PlanarArm, margin: float = 1e-3) -> None:
