@@ -324,7 +324,7 @@ def _kind(value: Any) -> str:
 
 def _cell(name: str, xy: Any) -> tuple[int, int]:
     """A cell ``(x, y)`` of two integers (the range is checked against the map by the caller)."""
-    if isinstance(xy, (str, bytes)) or not hasattr(xy, "__len__") or len(xy) != 2:
+    if not isinstance(xy, (tuple, list, np.ndarray)) or np.asarray(xy, dtype=object).shape != (2,):
         raise ValueError(f"{name} must be a cell (x, y) of two integers, got {xy!r}")
     return validation.integer(f"{name}[0] (x)", xy[0]), validation.integer(f"{name}[1] (y)", xy[1])
 
