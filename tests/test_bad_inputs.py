@@ -458,3 +458,47 @@ def test_seeds_are_checked_by_name(bad_seed: Any) -> None:
         outcome(make, "seed")
         with pytest.raises((ValueError, TypeError), match="seed"):
             make()
+
+
+# ----------------------------------------------------------------------------- the cases reported in issue 13 §3
+
+def _grid_file_missing():
+    return GridWorld.from_text("data/no_such_map.txt")
+
+
+def _nan_reward():
+    agent = QLearner(4, 2, seed=0)
+    try:
+        agent.update(0, 0, float("nan"), 1, False)
+    finally:
+        assert np.all(np.isfinite(agent.Q))
+
+
+@pytest.mark.parametrize("call, exc, name", [
+    (lambda: QLearner(5, 3, seed=0).select(-1), ValueError, "s (state)"),
+    (lambda: QLearner(5, 3, seed=0).update(0, 0, 1.0, -3, False), ValueError, "s2 (state)"),
+    (lambda: QLearner(5, 3, seed=0).select(5), ValueError, "s (state)"),
+    (lambda: QLearner(5, 3, seed=0).update(0, 3, 1.0, 1, False), ValueError, "a (action)"),
+    (_nan_reward, ValueError, "r (reward)"),
+    (lambda: GaussianVelocity(mean=float("inf")), ValueError, "mean"),
+    (lambda: QLearner(2.5, 4), TypeError, "n_states"),
+    (lambda: StepOverEnv(d0=float("nan")), ValueError, "d0"),
+    (lambda: StepOverEnv(velocity=ConstantVelocity(value=float("nan"))), ValueError, "value"),
+    (lambda: run_grid_batch(None, n_agents=1, n_episodes=1), TypeError, "grid"),
+    (_grid_file_missing, ValueError, "no_such_map.txt"),
+    (lambda: QLearner(3, 3, gamma="0.5"), TypeError, "gamma"),
+    (lambda: QLearner(3, 3, T="hot"), TypeError, "T (temperature)"),
+    (lambda: StepOverEnv().reset(options={"velocity": "fast"}), TypeError, "velocity"),
+])
+def test_issue_cases_are_clear_errors(call, exc, name: str) -> None:
+    with pytest.raises(exc) as info:
+        call()
+    assert name in str(info.value)
+    assert traceback.extract_tb(info.value.__traceback__)[-1].filename.startswith(LIB)
+
+
+def test_grid_from_text_still_reads_files_and_one_line_maps(tmp_path: Path) -> None:
+    f = tmp_path / "m.txt"
+    f.write_text(MAP)
+    assert GridWorld.from_text(f).n_states == GridWorld.from_text(str(f)).n_states == 18
+    assert GridWorld.from_text("I..G").shortest_path_length() == 3  # one row of map text is a map, not a path
