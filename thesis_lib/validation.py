@@ -9,6 +9,7 @@ would silently convert ``"1.5"``), and names the parameter and the allowed range
 
 from __future__ import annotations
 
+import math
 import numbers
 from collections.abc import Sequence
 from typing import Any
@@ -33,6 +34,10 @@ def _describe(value: Any) -> str:
 
 def real(name: str, value: Any, *, allow_inf: bool = False) -> float:
     """A real number (not a bool, not a string) as ``float``; NaN is always rejected, ±inf unless allowed."""
+    if type(value) is float or type(value) is int:  # fast path (called per step in learning loops)
+        v = float(value)
+        if math.isfinite(v) or (allow_inf and not math.isnan(v)):
+            return v
     value = _scalar(value)
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number, got {_describe(value)}")
@@ -79,6 +84,8 @@ def integer(name: str, value: Any, minimum: int | None = None, maximum: int | No
 
 def index(name: str, value: Any, n: int, what: str = "index") -> int:
     """An index into ``n`` items: an integer in ``[0, n - 1]`` (negative indices are not wrapped)."""
+    if type(value) is int and 0 <= value < n:  # fast path (called per step in learning loops)
+        return value
     value = _scalar(value)
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} ({what}) must be an integer in [0, {n - 1}], got {_describe(value)}")
@@ -90,6 +97,8 @@ def index(name: str, value: Any, n: int, what: str = "index") -> int:
 
 def flag(name: str, value: Any) -> bool:
     """A truth value: ``bool``, NumPy bool or the integers 0 / 1."""
+    if type(value) is bool:
+        return value
     value = _scalar(value)
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
@@ -111,16 +120,19 @@ def finite_array(name: str, value: Any, *, ndim: int | tuple[int, ...] | None = 
     """A float array of real numbers (no strings, objects, complex), all finite (``-inf`` allowed with
     ``allow_neginf``), with the given ``ndim`` (or one of several), ``shape`` (``None`` entries are free)
     and at least ``min_size`` elements."""
-    try:
-        raw = np.asarray(value)
-    except (TypeError, ValueError) as exc:  # ragged nested sequences
-        raise TypeError(f"{name} must be an array of real numbers, got {_describe(value)}") from exc
-    if raw.dtype == object and raw.size and all(
-            isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_)) for v in raw.flat):
-        raw = raw.astype(float)  # e.g. Python integers beyond int64
-    if raw.dtype.kind not in "biuf":
-        raise TypeError(f"{name} must be an array of real numbers, got {_describe(value)} (dtype {raw.dtype})")
-    arr = raw.astype(float, copy=False)
+    if isinstance(value, np.ndarray) and value.dtype == np.float64:  # fast path
+        arr = value
+    else:
+        try:
+            raw = np.asarray(value)
+        except (TypeError, ValueError) as exc:  # ragged nested sequences
+            raise TypeError(f"{name} must be an array of real numbers, got {_describe(value)}") from exc
+        if raw.dtype == object and raw.size and all(
+                isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_)) for v in raw.flat):
+            raw = raw.astype(float)  # e.g. Python integers beyond int64
+        if raw.dtype.kind not in "biuf":
+            raise TypeError(f"{name} must be an array of real numbers, got {_describe(value)} (dtype {raw.dtype})")
+        arr = raw.astype(float, copy=False)
     if ndim is not None:
         allowed = (ndim,) if isinstance(ndim, int) else tuple(ndim)
         if arr.ndim not in allowed:
@@ -131,7 +143,7 @@ def finite_array(name: str, value: Any, *, ndim: int | tuple[int, ...] | None = 
             raise ValueError(f"{name} must have shape {want_s}, got {arr.shape}")
     if arr.size < min_size:
         raise ValueError(f"{name} must hold at least {min_size} value(s), got {arr.size}")
-    if not np.all(np.isfinite(arr) | (allow_neginf & np.isneginf(arr))):
+    if not np.isfinite(arr).all() and not (allow_neginf and (np.isfinite(arr) | np.isneginf(arr)).all()):
         raise ValueError(f"{name} must be finite (no NaN or {'+' if allow_neginf else ''}inf)")
     return arr
 

@@ -47,16 +47,20 @@ def _out(a: NDArray[np.int64], single: bool):
 def greedy(q: ArrayLike, rng: np.random.Generator):
     """Greedy action (eq 5.4) with uniform random tie-breaking."""
     qa, single = _as_q(q)
+    return _out(_greedy(qa, _check_rng(rng)), single)
+
+
+def _greedy(qa: NDArray[np.float64], rng: np.random.Generator) -> NDArray[np.int64]:
+    """Greedy actions of a checked ``(B, A)`` array (random tie-breaking)."""
     best = qa == qa.max(axis=1, keepdims=True)
-    noise = np.where(best, _check_rng(rng).random(qa.shape), -1.0)
-    return _out(np.argmax(noise, axis=1), single)
+    return np.argmax(np.where(best, rng.random(qa.shape), -1.0), axis=1)
 
 
 def pseudo_stochastic(q: ArrayLike, P: float, rng: np.random.Generator):
     """Best action with probability ``P``, otherwise a uniformly random action (§5.2.3)."""
     P = validation.probability("P (probability of the greedy action)", P)
     qa, single = _as_q(q)
-    g = np.atleast_1d(greedy(qa, rng))
+    g = _greedy(qa, _check_rng(rng))
     rand = rng.integers(0, qa.shape[1], size=qa.shape[0])
     explore = rng.random(qa.shape[0]) >= P
     return _out(np.where(explore, rand, g), single)
@@ -88,7 +92,7 @@ def pseudo_exhaustive(q: ArrayLike, last_tried: ArrayLike, P: float, rng: np.ran
     lt = np.atleast_2d(_last_tried(last_tried))
     if lt.shape != qa.shape:
         raise ValueError(f"last_tried must have the shape of q {qa.shape}, got {lt.shape}")
-    g = np.atleast_1d(greedy(qa, rng))
+    g = _greedy(qa, _check_rng(rng))
     lr = np.argmin(lt, axis=1)
     explore = rng.random(qa.shape[0]) >= P
     return _out(np.where(explore, lr, g), single)
