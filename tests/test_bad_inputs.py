@@ -19,6 +19,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from thesis_lib import validation
 from thesis_lib.rl import exploration as xp
 from thesis_lib.rl.fql import FuzzyQLearner
 from thesis_lib.rl.fuzzy_sets import RuleBase, TriangularPartition
@@ -502,3 +503,61 @@ def test_grid_from_text_still_reads_files_and_one_line_maps(tmp_path: Path) -> N
     f.write_text(MAP)
     assert GridWorld.from_text(f).n_states == GridWorld.from_text(str(f)).n_states == 18
     assert GridWorld.from_text("I..G").shortest_path_length() == 3  # one row of map text is a map, not a path
+
+
+# ----------------------------------------------------------------------------- the validation helpers themselves
+
+@given(v=st.one_of(st.integers(-(10**6), 10**6), BAD_SCALAR), n=st.integers(1, 50))
+@SUITE
+def test_index_accepts_exactly_the_valid_indices(v: Any, n: int) -> None:
+    valid = isinstance(v, (int, np.integer)) and not isinstance(v, (bool, np.bool_)) and 0 <= v < n
+    if valid:
+        assert validation.index("s", v, n) == v
+    else:
+        with pytest.raises((ValueError, TypeError), match=r"^s \(index\) must be an integer in \[0, "):
+            validation.index("s", v, n)
+
+
+@given(v=st.one_of(st.floats(allow_nan=True, allow_infinity=True), BAD_SCALAR), low_open=st.booleans())
+@SUITE
+def test_probability_accepts_exactly_the_unit_interval(v: Any, low_open: bool) -> None:
+    real = isinstance(v, (int, float, np.floating)) and not isinstance(v, bool) or (
+        isinstance(v, np.ndarray) and v.ndim == 0)
+    x = float(v) if real else None
+    if x is not None and (0.0 < x <= 1.0 if low_open else 0.0 <= x <= 1.0):
+        assert validation.probability("p", v, low_open=low_open) == x
+    else:
+        with pytest.raises((ValueError, TypeError), match="^p must"):
+            validation.probability("p", v, low_open=low_open)
+
+
+@given(v=st.one_of(st.integers(-(10**20), 10**20), BAD_SCALAR))
+@SUITE
+def test_integer_rejects_floats_bools_and_out_of_range(v: Any) -> None:
+    ok = isinstance(v, (int, np.integer)) and not isinstance(v, bool) and 1 <= v <= 10**6
+    if ok:
+        assert validation.integer("n", v, 1, 10**6) == v
+    else:
+        with pytest.raises((ValueError, TypeError), match="^n must be an integer"):
+            validation.integer("n", v, 1, 10**6)
+
+
+@given(v=BAD)
+@SUITE
+def test_finite_array_returns_only_finite_float_arrays(v: Any) -> None:
+    arr = outcome(lambda: validation.finite_array("x", v), "x")
+    if arr is not None:
+        assert arr.dtype == np.float64 and np.all(np.isfinite(arr))
+        assert v is not None and not isinstance(v, (str, bytes, complex))  # no silent conversions
+        np.testing.assert_array_equal(arr, np.asarray(v, dtype=float))
+
+
+@given(seed=BAD_SCALAR)
+@SUITE
+def test_rng_takes_seeds_and_generators_only(seed: Any) -> None:
+    g = outcome(lambda: validation.rng("seed", seed), "seed")
+    if g is not None:
+        assert isinstance(g, np.random.Generator)
+        assert seed is None or (isinstance(seed, (int, np.integer)) and not isinstance(seed, bool) and seed >= 0)
+        if seed is not None:  # the same seed gives the same stream
+            assert validation.rng("seed", seed).random() == np.random.default_rng(seed).random()

@@ -47,6 +47,7 @@ def store(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 @pytest.mark.parametrize("argv, bad, some_valid", [
     (["reproduce", "--figure", "99.9"], "fig99.9", "4.7"),
     (["reproduce", "--table", "42.1"], "tab42.1", "4.1"),
+    (["reproduce", "--figure", "fig99.9"], "'fig99.9'", "4.7"),  # the prefix may be given
 ])
 def test_unknown_experiment_is_one_line_naming_the_valid_ones(argv, bad, some_valid, tmp_path: Path,
                                                               capsys: pytest.CaptureFixture[str]) -> None:
