@@ -145,11 +145,10 @@ _REPORTED_CACHE: dict[Path, tuple[tuple[tuple[str, int, int], ...], dict[str, Re
 
 
 def _registry_signature(directory: Path) -> tuple[tuple[str, int, int], ...]:
-    sig = []
-    for path in sorted(directory.glob("*.yaml")):
-        st = path.stat()
-        sig.append((path.name, st.st_mtime_ns, st.st_size))
-    return tuple(sig)
+    with os.scandir(directory) as entries:  # cheaper than Path.glob + stat: this runs on every record()
+        sig = [(e.name, st.st_mtime_ns, st.st_size) for e in entries
+               if e.name.endswith(".yaml") and e.is_file() and (st := e.stat())]
+    return tuple(sorted(sig))
 
 
 def _parse_reported(directory: Path) -> dict[str, Reported]:
@@ -171,7 +170,7 @@ def _parse_reported(directory: Path) -> dict[str, Reported]:
 def _reported(directory: Path | None = None) -> dict[str, Reported]:
     """The parsed registry of ``directory``, shared (do not mutate): parsed once per process and again only
     when a file's name, modification time or size changes."""
-    directory = (_REPORTED_DIR if directory is None else Path(directory)).resolve()
+    directory = _REPORTED_DIR if directory is None else Path(directory)
     sig = _registry_signature(directory)
     hit = _REPORTED_CACHE.get(directory)
     if hit is not None and hit[0] == sig:
@@ -218,12 +217,21 @@ def _atomic_write_json(path: Path, data: Any) -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(data, fh, indent=1, sort_keys=True, default=_json_default)
+            fh.write(_dumps_by_row(data))
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def _dumps_by_row(data: dict[str, Any]) -> str:
+    """JSON with one row per line, keys sorted: readable and diffable, and written by the C encoder (an
+    indented ``json.dump`` goes through the pure-Python encoder and dominated the cost of :func:`record`)."""
+    if not data:
+        return "{}\n"
+    rows = (f" {json.dumps(k)}: {json.dumps(data[k], sort_keys=True, default=_json_default)}" for k in sorted(data))
+    return "{\n" + ",\n".join(rows) + "\n}\n"
 
 
 def _json_default(obj: Any) -> Any:
