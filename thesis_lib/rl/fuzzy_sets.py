@@ -1,4 +1,8 @@
-"""Triangular membership functions that form a partition of unity, and product rule bases (eq 5.6).
+"""Product rule bases over triangular partitions of unity (eq 5.6).
+
+The membership functions themselves live in :mod:`thesis_lib.membership` (shared with the fuzzy CMACs);
+``TriangularPartition`` is re-exported here so ``from thesis_lib.rl.fuzzy_sets import TriangularPartition``
+keeps working.
 
 The thesis fuzzifies the step-over state with triangular membership functions (MFs): §5.6.1 (d_o, v_o),
 §5.7.3 (step length, 11 MFs) and §6.4 (3 × 5 MFs), but never gives their centres or ranges (inventory
@@ -19,72 +23,9 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from thesis_lib.membership import TriangularPartition
 
-class TriangularPartition:
-    """A 1-D fuzzy partition of unity made of triangular MFs with the given (strictly increasing) centres.
-
-    Parameters
-    ----------
-    centres:
-        At least two strictly increasing, finite centres. Use :meth:`uniform` for equally spaced ones.
-    name:
-        Optional label (used in plots and error messages).
-    """
-
-    def __init__(self, centres: ArrayLike, name: str = "") -> None:
-        c = np.asarray(centres, dtype=float)
-        if c.ndim != 1 or c.size < 2:
-            raise ValueError(f"centres must be a 1-D sequence of at least 2 values, got shape {c.shape}")
-        if not np.all(np.isfinite(c)):
-            raise ValueError("centres must be finite")
-        if np.any(np.diff(c) <= 0):
-            raise ValueError(f"centres must be strictly increasing, got {c.tolist()}")
-        self.centres: NDArray[np.float64] = c
-        self.name = name
-
-    @classmethod
-    def uniform(cls, low: float, high: float, n: int, name: str = "") -> TriangularPartition:
-        """``n`` ≥ 2 equally spaced triangular MFs with centres from ``low`` to ``high``."""
-        if not isinstance(n, (int, np.integer)) or n < 2:
-            raise ValueError(f"n (number of membership functions) must be an int >= 2, got {n!r}")
-        if not (np.isfinite(low) and np.isfinite(high)) or high <= low:
-            raise ValueError(f"need finite low < high, got low={low}, high={high}")
-        return cls(np.linspace(low, high, int(n)), name=name)
-
-    @property
-    def n(self) -> int:
-        """Number of membership functions."""
-        return int(self.centres.size)
-
-    @property
-    def low(self) -> float:
-        return float(self.centres[0])
-
-    @property
-    def high(self) -> float:
-        return float(self.centres[-1])
-
-    def memberships(self, x: ArrayLike) -> NDArray[np.float64]:
-        """Membership degrees of ``x`` (any shape) in every MF: array of shape ``x.shape + (n,)``.
-
-        Inputs are clipped to ``[centres[0], centres[-1]]`` (shoulder MFs at both ends).
-        """
-        xa = np.asarray(x, dtype=float)
-        if not np.all(np.isfinite(xa)):
-            raise ValueError(f"membership input{' ' + self.name if self.name else ''} must be finite")
-        c = self.centres
-        flat = np.minimum(np.maximum(xa.ravel(), c[0]), c[-1])
-        # index k of the interval [c_k, c_{k+1}] containing x (the last interval includes its right end)
-        k = np.minimum(np.maximum(np.searchsorted(c, flat, side="right") - 1, 0), c.size - 2)
-        t = (flat - c[k]) / (c[k + 1] - c[k])
-        out = np.zeros((flat.size, c.size))
-        rows = np.arange(flat.size)
-        out[rows, k] = 1.0 - t
-        out[rows, k + 1] += t  # add, so that t = 0 at a centre keeps the left MF at 1
-        return out.reshape(xa.shape + (c.size,))
-
-    def __repr__(self) -> str:
-        return f"TriangularPartition(n={self.n}, range=[{self.low:g}, {self.high:g}]{', ' + self.name if self.name else ''})"
+__all__ = ["RuleBase", "TriangularPartition"]
 
 
 class RuleBase:
