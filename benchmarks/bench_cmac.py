@@ -120,9 +120,9 @@ def bench_throughput(n: int, epochs_loop: int, epochs_vec: int, repeats: int = 3
             ts.append(time.perf_counter() - t0)
         return min(ts), out
 
-    t_vec, m = best_time(lambda: AlbusCMAC(q, nl, low, high).fit(X, y, epochs=epochs_vec, lr=1.0))
+    t_vec, m = best_time(lambda: AlbusCMAC(q, nl, low, high, epochs=epochs_vec, lr=1.0).fit(X, y))
     err_vec = rmse(yt, m.predict(xt))
-    t_seq, ms = best_time(lambda: AlbusCMAC(q, nl, low, high).fit(X, y, epochs=epochs_loop, lr=1.0, batch_size=1))
+    t_seq, ms = best_time(lambda: AlbusCMAC(q, nl, low, high, epochs=epochs_loop, lr=1.0, batch_size=1).fit(X, y))
     err_seq = rmse(yt, ms.predict(xt))
     t_loop, f_loop = best_time(lambda: python_loop_cmac(X, y, q, nl, low, high, epochs_loop, 1.0))
     err_loop = rmse(yt, np.array([f_loop(v) for v in xt.tolist()]))
@@ -146,13 +146,13 @@ def bench_throughput(n: int, epochs_loop: int, epochs_vec: int, repeats: int = 3
     # same accuracy: the epoch-averaged rule needs more epochs than sequential LMS, so also compare the
     # wall time of one fit() call with just enough epochs to reach the test RMSE of the Python loop
     curve: list[float] = []
-    AlbusCMAC(q, nl, low, high).fit(X, y, epochs=500, lr=1.0,
-                                     callback=lambda ep, mm: curve.append(rmse(yt, mm.predict(xt))))
+    AlbusCMAC(q, nl, low, high, epochs=500, lr=1.0).fit(X, y,
+                                                        callback=lambda ep, mm: curve.append(rmse(yt, mm.predict(xt))))
     k = next((i + 1 for i, e in enumerate(curve) if e <= err_loop), None)
     if k is None:
         print("AlbusCMAC.fit did not reach the loop's accuracy within 500 epochs")
     else:
-        t_acc, _ = best_time(lambda: AlbusCMAC(q, nl, low, high).fit(X, y, epochs=k, lr=1.0))
+        t_acc, _ = best_time(lambda: AlbusCMAC(q, nl, low, high, epochs=k, lr=1.0).fit(X, y))
         print(f"same accuracy (test RMSE <= {err_loop:.4f}): AlbusCMAC.fit needs {k} epochs, {t_acc:.4f} s, vs "
               f"Python loop {t_loop:.3f} s ({t_loop / t_acc:.1f}x) and tiles3-style {t_tile:.3f} s "
               f"({t_tile / t_acc:.1f}x)")
@@ -210,7 +210,7 @@ def bench_hcfcmac_epoch(n: int, m_hat: int, repeats: int = 3) -> None:
     rng = np.random.default_rng(0)
     X = rng.uniform(-1, 1, (n, 5))
     Y = np.concatenate([np.sin(X @ rng.normal(size=(5, 1)) + k) for k in range(15)], axis=1)
-    net = HCFCMAC.uniform(m_hat, -1.0, 1.0, dims=5, n_outputs=15, neighbourhood=0.2, memory="sparse")
+    net = HCFCMAC(m_hat, -1.0, 1.0, neighbourhood=0.2, memory="sparse", axes="uniform").initialize(5, 15)
     trainer = net.trainer(X)
     trainer.epoch(Y, 0.1)
     t_fast = min(_timed(lambda: trainer.epoch(Y, 0.1)) for _ in range(repeats))

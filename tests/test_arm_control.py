@@ -105,7 +105,7 @@ def test_cor_is_trained_over_total_cells(setup):
     ctrl.train(path, n_cycles=3)
     # trained cells = distinct cells addressed by the training samples
     distinct = np.unique(net.active_cells(path.q[:-1])).size
-    assert net.n_touched == distinct
+    assert net.n_touched_ == distinct
     assert cell_occupancy_rate(net) == pytest.approx(distinct / 7**5)
 
 
@@ -120,12 +120,12 @@ def test_hcfcmac_trainer_on_arm_data_matches_fit(setup):
     n2 = copy.deepcopy(n1)
     tr = n2.trainer(Q)
     for _ in range(3):
-        n1.fit(Q, Y, epochs=1, lr=0.1, batch_size=None)
+        n1.set_params(epochs=1, lr=0.1, batch_size=None, warm_start=True).fit(Q, Y)
         tr.epoch(Y, 0.1)
     X = Q[::9] + 0.01
     assert np.allclose(n1.predict(X), n2.predict(X), atol=1e-12)
     assert np.allclose(tr.predict(), n1.predict(Q), atol=1e-12)
-    assert n1.n_touched == n2.n_touched
+    assert n1.n_touched_ == n2.n_touched_
     assert total_cells(n1) == 4**5
 
 
@@ -173,4 +173,4 @@ def test_sparse_memory_costs_only_touched_cells(setup):
         ctrl.train(path, n_cycles=2)
         assert total_cells(net) == 10**5
         # rows physically allocated = cells touched, a small fraction of the 10^5-cell table
-        assert net.n_cells == net.n_touched < 0.05 * 10**5
+        assert net.memory_.n_cells == net.n_touched_ < 0.05 * 10**5

@@ -27,7 +27,7 @@ def test_memory_size_formula_general_dims():
 
 @given(st.floats(0.01, 0.3), st.integers(1, 9), st.integers(1, 2), st.integers(0, 10_000))
 def test_exactly_n_layers_active_cells(q, nl, dims, seed):
-    m = AlbusCMAC(q, nl, low=-1.0, high=2.0, dims=dims)
+    m = AlbusCMAC(q, nl, low=-1.0, high=2.0).initialize(dims)
     rng = np.random.default_rng(seed)
     X = rng.uniform(-1, 2, (50, dims))
     X[0] = -1.0
@@ -35,7 +35,7 @@ def test_exactly_n_layers_active_cells(q, nl, dims, seed):
     ids = m.active_cells(X)
     assert ids.shape == (50, nl)
     assert all(len(set(r)) == nl for r in ids.tolist())  # one distinct cell per layer
-    assert ids.min() >= 0 and ids.max() < m.n_virtual
+    assert ids.min() >= 0 and ids.max() < m.n_virtual_cells_
     a = m.association_vector(X[2])
     assert a.sum() == nl  # eq 3.1: N_l ones
 
@@ -45,11 +45,11 @@ def test_locality(nl, seed):
     """Training at x0 changes the output exactly where inputs share a cell, i.e. |Δlevel| < N_l."""
     rng = np.random.default_rng(seed)
     q = 0.05
-    m = AlbusCMAC(q, nl, 0.0, 5.0)
+    m = AlbusCMAC(q, nl, 0.0, 5.0).initialize(1)
     x0 = rng.uniform(1.0, 4.0)
     grid = np.linspace(0, 5, 801)
     before = m.predict(grid)
-    m.partial_fit(x0, 1.0, lr=0.7)
+    m.set_params(lr=0.7).partial_fit(x0, 1.0)
     changed = np.abs(m.predict(grid) - before) > 1e-12
     lev = m.quantize(grid)[:, 0]
     lev0 = m.quantize(np.array([x0]))[0, 0]
@@ -59,8 +59,8 @@ def test_locality(nl, seed):
 
 
 def test_partial_fit_is_eq_3_2():
-    m = AlbusCMAC(0.1, 4, 0.0, 1.0)
-    e = m.partial_fit(0.33, 2.0, lr=0.5)
+    m = AlbusCMAC(0.1, 4, 0.0, 1.0, lr=0.5)
+    e = m.partial_fit(0.33, 2.0).last_error_
     assert e[0] == pytest.approx(2.0)
     assert m.predict(np.array([0.33]))[0] == pytest.approx(0.5 * 2.0)  # N_l cells each + βe/N_l
 
@@ -70,10 +70,10 @@ def test_sin_table_4_1_structure_fits():
     X = rng.uniform(0, 2 * np.pi, 100)
     y = np.sin(X)
     m = AlbusCMAC(0.0148, 15, 0.0, 2 * np.pi)
-    m.fit(X, y, epochs=50, lr=1.0, batch_size=1)
+    m.set_params(epochs=50, lr=1.0, batch_size=1).fit(X, y)
     assert e_square(y, m.predict(X)) < 0.01
     m2 = AlbusCMAC(0.0148, 15, 0.0, 2 * np.pi)
-    m2.fit(X, y, epochs=300, lr=1.0)  # vectorised epoch-averaged rule
+    m2.set_params(epochs=300, lr=1.0).fit(X, y)  # vectorised epoch-averaged rule
     assert e_square(y, m2.predict(X)) < 0.01
 
 
@@ -81,14 +81,14 @@ def test_multi_output_and_multi_dim():
     rng = np.random.default_rng(2)
     X = rng.uniform([0, -1], [1, 1], (300, 2))
     Y = np.c_[X[:, 0] + X[:, 1], X[:, 0] * X[:, 1]]
-    m = AlbusCMAC([0.05, 0.1], 5, low=[0, -1], high=[1, 1], n_outputs=2)
-    m.fit(X, Y, epochs=100, lr=1.0)
+    m = AlbusCMAC([0.05, 0.1], 5, low=[0, -1], high=[1, 1])
+    m.set_params(epochs=100, lr=1.0).fit(X, Y)
     P = m.predict(X)
     assert P.shape == (300, 2)
     assert rmse(Y, P) < 0.05
     # each output learns independently: same as two single-output CMACs
     m0 = AlbusCMAC([0.05, 0.1], 5, low=[0, -1], high=[1, 1])
-    m0.fit(X, Y[:, 0], epochs=100, lr=1.0)
+    m0.set_params(epochs=100, lr=1.0).fit(X, Y[:, 0])
     np.testing.assert_allclose(P[:, 0], m0.predict(X), atol=1e-12)
 
 
@@ -97,35 +97,35 @@ def test_sparse_equals_dense(batch_size):
     rng = np.random.default_rng(3)
     X = rng.uniform(0, 1, (120, 2))
     y = np.sin(3 * X[:, 0]) + X[:, 1]
-    d = AlbusCMAC(0.02, 6, 0, 1, dims=2)
-    s = AlbusCMAC(0.02, 6, 0, 1, dims=2, memory="sparse")
-    d.fit(X, y, epochs=5, lr=0.8, batch_size=batch_size)
-    s.fit(X, y, epochs=5, lr=0.8, batch_size=batch_size)
+    d = AlbusCMAC(0.02, 6, 0, 1, memory="dense")
+    s = AlbusCMAC(0.02, 6, 0, 1, memory="sparse")
+    d.set_params(epochs=5, lr=0.8, batch_size=batch_size).fit(X, y)
+    s.set_params(epochs=5, lr=0.8, batch_size=batch_size).fit(X, y)
     Xt = rng.uniform(0, 1, (500, 2))
     np.testing.assert_allclose(d.predict(Xt), s.predict(Xt), atol=1e-12)
-    assert s.n_cells == s.n_touched == d.n_touched
-    assert s.n_cells < d.n_cells
+    assert s.memory_.n_cells == s.n_touched_ == d.n_touched_
+    assert s.memory_.n_cells < d.memory_.n_cells == d.n_virtual_cells_ == s.n_virtual_cells_
 
 
 def test_sparse_costs_only_touched():
-    m = AlbusCMAC(0.001, 10, 0, 100, memory="sparse")  # 10^5 levels
-    assert m.n_cells == 0
+    m = AlbusCMAC(0.001, 10, 0, 100, memory="sparse").initialize(1)  # 10^5 levels
+    assert m.memory_.n_cells == 0 and m.n_touched_ == 0
     m.partial_fit(np.array([[3.0], [50.0]]), np.array([1.0, 2.0]))
-    assert m.n_cells == m.n_touched == 20
-    assert m.memory.data.shape[0] < 5000
+    assert m.memory_.n_cells == m.n_touched_ == 20
+    assert m.memory_.data.shape[0] < 5000
 
 
 def test_hashed_reports_collisions():
     rng = np.random.default_rng(4)
     X = rng.uniform(0, 1, 2000)
     m = AlbusCMAC(0.001, 8, 0, 1, memory="hashed", table_size=512)
-    m.fit(X, np.sin(6 * X), epochs=2)
-    assert isinstance(m.memory, HashedMemory)
-    assert m.n_cells == 512
-    assert m.n_touched > 512
-    assert m.collisions >= m.n_touched - 512  # pigeonhole
+    m.set_params(epochs=2).fit(X, np.sin(6 * X))
+    assert isinstance(m.memory_, HashedMemory)
+    assert m.memory_.n_cells == 512
+    assert m.n_touched_ > 512
+    assert m.collisions >= m.n_touched_ - 512  # pigeonhole
     big = AlbusCMAC(0.001, 8, 0, 1, memory="hashed", table_size=10**7)
-    big.fit(X, np.sin(6 * X), epochs=1)
+    big.set_params(epochs=1).fit(X, np.sin(6 * X))
     assert big.collisions < m.collisions
 
 
@@ -156,10 +156,10 @@ def test_vectorised_fit_equals_reference_epoch_average():
     X = rng.uniform(0, 1, 40)
     y = np.cos(5 * X)
     m = AlbusCMAC(0.03, 5, 0, 1)
-    m.fit(X, y, epochs=3, lr=0.7)
-    ref = AlbusCMAC(0.03, 5, 0, 1)
+    m.set_params(epochs=3, lr=0.7).fit(X, y)
+    ref = AlbusCMAC(0.03, 5, 0, 1).initialize(1)
     ids = ref.active_cells(X)
-    w = np.zeros(ref.n_virtual)
+    w = np.zeros(ref.n_virtual_cells_)
     for _ in range(3):
         e = y - w[ids].sum(axis=1)
         acc = np.zeros_like(w)
@@ -170,7 +170,7 @@ def test_vectorised_fit_equals_reference_epoch_average():
                 cnt[c] += 1
         hit = cnt > 0
         w[hit] += 0.7 / 5 * acc[hit] / cnt[hit]
-    np.testing.assert_allclose(m.memory.data[:, 0], w, atol=1e-12)
+    np.testing.assert_allclose(m.memory_.data[:, 0], w, atol=1e-12)
 
 
 def test_hashed_without_collisions_equals_dense():
@@ -179,7 +179,7 @@ def test_hashed_without_collisions_equals_dense():
     y = np.sin(4 * X)
     d = AlbusCMAC(0.02, 4, 0, 1)
     h = AlbusCMAC(0.02, 4, 0, 1, memory="hashed", table_size=2**40 // 2**20)  # 1M rows for ~60 cells
-    d.fit(X, y, epochs=4, lr=0.9, batch_size=1)
-    h.fit(X, y, epochs=4, lr=0.9, batch_size=1)
+    d.set_params(epochs=4, lr=0.9, batch_size=1).fit(X, y)
+    h.set_params(epochs=4, lr=0.9, batch_size=1).fit(X, y)
     assert h.collisions == 0
     np.testing.assert_allclose(h.predict(X), d.predict(X), atol=1e-12)

@@ -98,8 +98,8 @@ def test_partition_replay():
 
 
 def fd_check(model, x, y, ids, G, layout_cols, h=1e-6):
-    data = model.memory.data
-    rows = model.memory.rows(ids, insert=True)
+    data = model.memory_.data
+    rows = model.memory_.rows(ids, insert=True)
     for r_i, r in enumerate(rows):
         for col in layout_cols:
             old = data[r, col]
@@ -116,26 +116,26 @@ def test_hcfcmac_gradients_equal_finite_differences(dims, k):
     rng = np.random.default_rng(dims * 10 + k)
     X = rng.uniform(-1, 1, (80, dims))
     Y = np.c_[[np.sin(2 * X.sum(1)) * (i + 1) for i in range(k)]].T
-    h = HCFCMAC(5, -1, 1, dims=dims, n_outputs=k, neighbourhood=0.6, memory="sparse")
-    h.fit(X, Y, epochs=2, lr=0.3)  # non-trivial w^m, w^σ
-    h.memory.data[: h.memory.n_cells, h.layout["w_sigma"]] = rng.uniform(0.5, 2, (h.memory.n_cells, 1))
+    h = HCFCMAC(5, -1, 1, neighbourhood=0.6, memory="sparse")
+    h.set_params(epochs=2, lr=0.3).fit(X, Y)  # non-trivial w^m, w^σ
+    h.memory_.data[: h.memory_.n_cells, h.layout_["w_sigma"]] = rng.uniform(0.5, 2, (h.memory_.n_cells, 1))
     x = rng.uniform(-0.9, 0.9, (1, dims))
     y = rng.normal(size=(1, k))
     ids, G = h.gradients(x, y)
     assert len(ids) >= 2
-    fd_check(h, x, y if k > 1 else y[:, 0], ids, G, range(h.row_width))
+    fd_check(h, x, y if k > 1 else y[:, 0], ids, G, range(h.row_width_))
 
 
 def test_fuzzy_gradients_equal_finite_differences():
     rng = np.random.default_rng(5)
-    f = FuzzyCMAC(4, -1, 1, dims=2, n_outputs=2)
-    f.consequents = rng.normal(size=f.consequents.shape)
+    f = FuzzyCMAC(4, -1, 1).initialize(2, 2)
+    f.consequents_ = rng.normal(size=f.consequents_.shape)
     x = np.array([[0.3, -0.2]])
     y = np.array([[0.5, -1.0]])
     g = f.gradients(x, y)
     hstep = 1e-6
     for name in ("consequents", "centres", "widths"):
-        arr = getattr(f, name)
+        arr = getattr(f, name + "_")
         for idx in [tuple(rng.integers(0, s) for s in arr.shape) for _ in range(12)]:
             old = arr[idx]
             arr[idx] = old + hstep
@@ -150,41 +150,42 @@ def test_hcfcmac_sparse_equals_dense_and_online():
     rng = np.random.default_rng(6)
     X = rng.uniform(0, 1, (150, 2))
     y = np.sin(4 * X[:, 0]) * X[:, 1]
-    d = HCFCMAC(6, 0, 1, dims=2, lr_rf=0.01)
-    s = HCFCMAC(6, 0, 1, dims=2, lr_rf=0.01, memory="sparse")
-    d.fit(X, y, epochs=3, lr=0.4)
-    s.fit(X, y, epochs=3, lr=0.4)
+    d = HCFCMAC(6, 0, 1, lr_rf=0.01, memory="dense")
+    s = HCFCMAC(6, 0, 1, lr_rf=0.01, memory="sparse")
+    d.set_params(epochs=3, lr=0.4).fit(X, y)
+    s.set_params(epochs=3, lr=0.4).fit(X, y)
     Xt = rng.uniform(0, 1, (300, 2))
     np.testing.assert_allclose(d.predict(Xt), s.predict(Xt), atol=1e-12)
-    assert s.n_cells == s.n_touched <= d.n_cells == 36
+    assert s.memory_.n_cells == s.n_touched_ <= d.memory_.n_cells == d.n_virtual_cells_ == 36
+    assert s.n_virtual_cells_ == 36
     # online learning after the quantisation is built reduces the error on the streamed data
-    o = HCFCMAC(6, 0, 1, dims=2, memory="sparse").fit_quantisation(X[:50], y[:50])
+    o = HCFCMAC(6, 0, 1, memory="sparse", lr=0.4).fit_quantisation(X[:50], y[:50])
     before = rmse(y, o.predict(X))
     for _ in range(5):
         for i in range(150):
-            o.partial_fit(X[i], y[i], lr=0.4)
+            o.partial_fit(X[i], y[i])
     assert rmse(y, o.predict(X)) < 0.5 * before
 
 
 def test_hcfcmac_learns_1d_and_special_cases():
     x = np.linspace(-np.pi, np.pi, 200)
     y = np.sin(x) + np.cos(x)
-    h = HCFCMAC(20, -np.pi, np.pi, neighbourhood=0.2).fit(x, y, epochs=20, lr=0.5)
+    h = HCFCMAC(20, -np.pi, np.pi, neighbourhood=0.2).set_params(epochs=20, lr=0.5).fit(x, y)
     assert rmse(y, h.predict(x)) < 0.05
     # with a tiny neighbourhood only the winner cell is active: output = its w^m (lookup, eq 4.26)
-    w = HCFCMAC(8, 0, 1, neighbourhood=1e-6).fit(x / 7 + 0.5, y, epochs=1, lr=0.5)
+    w = HCFCMAC(8, 0, 1, neighbourhood=1e-6).set_params(epochs=1, lr=0.5).fit(x / 7 + 0.5, y)
     ids, mask = w.active(np.array([0.3]))
     assert mask.sum() == 1
-    assert w.predict(np.array([0.3]))[0] == pytest.approx(w.memory.read(ids[0][mask[0]])[0, 0])
+    assert w.predict(np.array([0.3]))[0] == pytest.approx(w.memory_.read(ids[0][mask[0]])[0, 0])
 
 
 def test_batch_mode_learns():
     rng = np.random.default_rng(7)
     x = rng.uniform(0, 1, 300)
     y = x**2
-    h = HCFCMAC(10, 0, 1).fit(x, y, epochs=60, lr=0.8, batch_size=None)
+    h = HCFCMAC(10, 0, 1).set_params(epochs=60, lr=0.8, batch_size=None).fit(x, y)
     assert rmse(y, h.predict(x)) < 0.03
-    f = FuzzyCMAC(10, 0, 1).fit(x, y, epochs=60, lr=0.8, batch_size=None)
+    f = FuzzyCMAC(10, 0, 1).set_params(epochs=60, lr=0.8, batch_size=None).fit(x, y)
     assert rmse(y, f.predict(x)) < 0.2
 
 
@@ -192,14 +193,14 @@ def test_online_step_equals_negative_gradient():
     rng = np.random.default_rng(8)
     X = rng.uniform(0, 1, (60, 2))
     y = X[:, 0] ** 2 - X[:, 1]
-    h = HCFCMAC(5, 0, 1, dims=2, lr_rf=0.03, neighbourhood=0.5).fit(X, y, epochs=2, lr=0.3)
+    h = HCFCMAC(5, 0, 1, lr_rf=0.03, neighbourhood=0.5).set_params(epochs=2, lr=0.3).fit(X, y)
     x, t = np.array([[0.42, 0.61]]), np.array([0.7])
     ids, G = h.gradients(x, t)
-    before = h.memory.read(ids).copy()
-    h.partial_fit(x, t, lr=0.2)
-    step = np.full(h.row_width, 0.2)
-    step[h.layout["centre"]] = step[h.layout["width"]] = 0.03
-    np.testing.assert_allclose(h.memory.read(ids), before - step * G, rtol=1e-10, atol=1e-12)
+    before = h.memory_.read(ids).copy()
+    h.set_params(lr=0.2).partial_fit(x, t)
+    step = np.full(h.row_width_, 0.2)
+    step[h.layout_["centre"]] = step[h.layout_["width"]] = 0.03
+    np.testing.assert_allclose(h.memory_.read(ids), before - step * G, rtol=1e-10, atol=1e-12)
 
 
 def test_init_bins_groups_inputs():
@@ -215,20 +216,35 @@ def test_init_bins_groups_inputs():
 
 def test_fuzzy_online_step_equals_negative_gradient():
     rng = np.random.default_rng(12)
-    f = FuzzyCMAC(5, -1, 1, dims=2, n_outputs=2, lr_rf=0.04)
-    f.consequents = rng.normal(size=f.consequents.shape)
+    f = FuzzyCMAC(5, -1, 1, lr_rf=0.04, lr=0.3).initialize(2, 2)
+    f.consequents_ = rng.normal(size=f.consequents_.shape)
     x, t = np.array([[0.2, -0.4]]), np.array([[0.3, 0.1]])
     g = f.gradients(x, t)
-    before = {k: getattr(f, k).copy() for k in ("consequents", "centres", "widths")}
-    f.partial_fit(x, t, lr=0.3)
-    np.testing.assert_allclose(f.consequents, before["consequents"] - 0.3 * g["consequents"], atol=1e-12)
-    np.testing.assert_allclose(f.centres, before["centres"] - 0.04 * g["centres"], atol=1e-12)
-    np.testing.assert_allclose(f.widths, before["widths"] - 0.04 * g["widths"], atol=1e-12)
-    # the vectorised batch path with one sample takes the same step
-    f2 = FuzzyCMAC(5, -1, 1, dims=2, n_outputs=2, lr_rf=0.04)
-    f2.consequents = before["consequents"].copy()
-    f2._step(np.repeat(x, 2, axis=0), np.repeat(t, 2, axis=0), 0.3)  # 2 identical rows: mean = one step
-    np.testing.assert_allclose(f2.consequents, f.consequents, atol=1e-12)
+    before = {k: getattr(f, k + "_").copy() for k in ("consequents", "centres", "widths")}
+    f.partial_fit(x, t)
+    np.testing.assert_allclose(f.consequents_, before["consequents"] - 0.3 * g["consequents"], atol=1e-12)
+    np.testing.assert_allclose(f.centres_, before["centres"] - 0.04 * g["centres"], atol=1e-12)
+    np.testing.assert_allclose(f.widths_, before["widths"] - 0.04 * g["widths"], atol=1e-12)
+    # the batch path (fit, batch_size=None) on 2 identical rows takes the same step (mean = one step)
+    f2 = FuzzyCMAC(5, -1, 1, lr_rf=0.04, lr=0.3, batch_size=None, warm_start=True).initialize(2, 2)
+    f2.consequents_ = before["consequents"].copy()
+    f2.fit(np.repeat(x, 2, axis=0), np.repeat(t, 2, axis=0))
+    np.testing.assert_allclose(f2.consequents_, f.consequents_, atol=1e-12)
+    np.testing.assert_allclose(f2.centres_, f.centres_, atol=1e-12)
+
+
+def test_fuzzy_batch_step_is_the_mean_of_single_sample_gradients():
+    rng = np.random.default_rng(21)
+    f = FuzzyCMAC(4, -1, 1, lr_rf=0.05, lr=0.2, batch_size=None, warm_start=True).initialize(2, 1)
+    f.consequents_ = rng.normal(size=f.consequents_.shape)
+    X = rng.uniform(-1, 1, (7, 2))
+    t = rng.normal(size=7)
+    gs = [f.gradients(X[i : i + 1], t[i : i + 1]) for i in range(7)]
+    mean = {k: np.mean([g[k] for g in gs], axis=0) for k in gs[0]}
+    before = {k: getattr(f, k + "_").copy() for k in mean}
+    f.fit(X, t)
+    for k, rate in (("consequents", 0.2), ("centres", 0.05), ("widths", 0.05)):
+        np.testing.assert_allclose(getattr(f, k + "_"), before[k] - rate * mean[k], atol=1e-12)
 
 
 def test_batch_fit_is_the_per_cell_average_of_single_sample_gradients():
@@ -240,9 +256,9 @@ def test_batch_fit_is_the_per_cell_average_of_single_sample_gradients():
     rng = np.random.default_rng(3)
     X = rng.uniform(0, 1, (40, 2))
     Y = np.sin(3 * X[:, :1]) + X[:, 1:] ** 2
-    net = HCFCMAC(4, 0.0, 1.0, dims=2, neighbourhood=0.4, memory="sparse")
+    net = HCFCMAC(4, 0.0, 1.0, neighbourhood=0.4, memory="sparse", warm_start=True)
     net.fit_quantisation(X, Y)
-    net.fit(X, Y, epochs=2, lr=0.3, batch_size=None)  # move away from the default rows
+    net.set_params(epochs=2, lr=0.3, batch_size=None).fit(X, Y)  # move away from the default rows
     ref = copy.deepcopy(net)
     sums, counts = {}, {}
     for x, y in zip(X, Y):
@@ -252,10 +268,10 @@ def test_batch_fit_is_the_per_cell_average_of_single_sample_gradients():
             counts[c] = counts.get(c, 0) + 1
     lrv = ref._lr_vector(0.3)
     for c in sums:
-        row = ref.memory.rows(np.array([c]), insert=False)[0]
-        ref.memory.data[row] -= lrv * sums[c] / counts[c]
-    ref._clamp(ref.memory.rows(np.array(sorted(sums)), insert=False))
-    net.fit(X, Y, epochs=1, lr=0.3, batch_size=None)
+        row = ref.memory_.rows(np.array([c]), insert=False)[0]
+        ref.memory_.data[row] -= lrv * sums[c] / counts[c]
+    ref._clamp(ref.memory_.rows(np.array(sorted(sums)), insert=False))
+    net.set_params(epochs=1, lr=0.3, batch_size=None).fit(X, Y)
     Xt = rng.uniform(0, 1, (25, 2))
     assert np.allclose(net.predict(Xt), ref.predict(Xt), atol=1e-12)
 
@@ -266,7 +282,7 @@ def test_active_sets_are_compact_boxes():
 
     rng = np.random.default_rng(0)
     X = rng.uniform(-1, 1, (60, 3))
-    net = HCFCMAC.uniform(6, -1.0, 1.0, dims=3, neighbourhood=0.5)
+    net = HCFCMAC(6, -1.0, 1.0, neighbourhood=0.5, axes="uniform").initialize(3)
     ids, mask = net.active(X)
     sizes = mask.sum(axis=1)
     assert ids.shape[1] == sizes.max()

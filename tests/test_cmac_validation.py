@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from sklearn.exceptions import NotFittedError
 
 from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FuzzyCMAC, cluster_1d, memory_size
 
@@ -12,22 +13,23 @@ from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FuzzyCMAC, cluster_1d, memory_si
     dict(quant_step=0.0, n_layers=3), dict(quant_step=-0.1, n_layers=3), dict(quant_step=0.1, n_layers=0),
     dict(quant_step=0.1, n_layers=2.5), dict(quant_step=0.1, n_layers=3, low=1.0, high=1.0),
     dict(quant_step=0.1, n_layers=3, low=np.nan), dict(quant_step=0.1, n_layers=3, memory="tape"),
-    dict(quant_step=0.1, n_layers=3, memory="hashed"), dict(quant_step=[0.1, 0.2, 0.3], n_layers=3, dims=2),
-    dict(quant_step=1e-9, n_layers=3, low=0, high=1e3, dims=3),
+    dict(quant_step=0.1, n_layers=3, memory="hashed"), dict(quant_step=[0.1, 0.2, 0.3], n_layers=3),
+    dict(quant_step=1e-9, n_layers=3, low=0, high=1e3), dict(quant_step=0.1, n_layers=3, low=[0, 0, 0], high=1),
 ])
 def test_albus_bad_construction(kwargs):
+    m = AlbusCMAC(**kwargs)  # scikit-learn rule: __init__ stores, fit validates
     with pytest.raises((ValueError, TypeError)):
-        AlbusCMAC(**kwargs)
+        m.fit(np.full((3, 2), 0.5), np.zeros(3))  # two inputs
 
 
 def test_albus_bad_calls():
-    m = AlbusCMAC(0.1, 3, 0, 1)
+    m = AlbusCMAC(0.1, 3, 0, 1).initialize(1)
     with pytest.raises(ValueError, match="outside the domain"):
         m.predict(np.array([1.5]))
     with pytest.raises(ValueError, match="lr"):
-        m.fit(np.array([0.5]), np.array([1.0]), lr=0.0)
+        AlbusCMAC(0.1, 3, 0, 1, lr=0.0).fit(np.array([0.5]), np.array([1.0]))
     with pytest.raises(ValueError, match="lr"):
-        m.partial_fit(0.5, 1.0, lr=np.inf)
+        AlbusCMAC(0.1, 3, 0, 1, lr=np.inf).partial_fit(0.5, 1.0)
     with pytest.raises(ValueError):
         m.fit(np.array([0.5, 0.6]), np.array([1.0]))  # shape mismatch
     with pytest.raises(ValueError):
@@ -35,11 +37,11 @@ def test_albus_bad_calls():
     with pytest.raises(ValueError):
         m.predict(np.zeros((3, 2)))
     with pytest.raises(TypeError):
-        m.fit(np.array([0.5]), np.array([1.0]), epochs=1.5)
-    c = AlbusCMAC(0.1, 3, 0, 1, clip=True)
+        AlbusCMAC(0.1, 3, 0, 1, epochs=1.5).fit(np.array([0.5]), np.array([1.0]))
+    c = AlbusCMAC(0.1, 3, 0, 1, clip=True).initialize(1)
     assert np.isfinite(c.predict(np.array([-3.0, 7.0]))).all()
     with pytest.raises(TypeError):
-        AlbusCMAC(0.1, 3, 0, 1, clip="yes")
+        AlbusCMAC(0.1, 3, 0, 1, clip="yes").initialize(1)
 
 
 def test_memory_size_bad():
@@ -51,42 +53,39 @@ def test_memory_size_bad():
 
 def test_fuzzy_bad():
     with pytest.raises((ValueError, TypeError)):
-        FuzzyCMAC(1, 0, 1)
+        FuzzyCMAC(1, 0, 1).initialize(1)
     with pytest.raises(ValueError):
-        FuzzyCMAC(5, 0, 1, width=0)
+        FuzzyCMAC(5, 0, 1, width=0).initialize(1)
     with pytest.raises(ValueError):
-        FuzzyCMAC(5, 0, 1, lr_rf=-1)
-    f = FuzzyCMAC(5, 0, 1)
+        FuzzyCMAC(5, 0, 1, lr_rf=-1).initialize(1)
+    with pytest.raises(ValueError, match="MAX_FUZZY_CELLS"):
+        FuzzyCMAC(5, 0, 1).initialize(10)
+    f = FuzzyCMAC(5, 0, 1).initialize(1)
     with pytest.raises(ValueError):
         f.predict(np.array([2.0]))
     with pytest.raises(ValueError):
-        f.fit(np.array([0.5]), np.array([1.0]), lr=-0.1)
+        FuzzyCMAC(5, 0, 1, lr=-0.1).fit(np.array([0.5]), np.array([1.0]))
 
 
 def test_hcfcmac_bad():
-    with pytest.raises(ValueError, match="n_clusters"):
-        HCFCMAC(1, 0, 1)
-    with pytest.raises(ValueError, match="phi"):
-        HCFCMAC(4, 0, 1, phi=1.5)
-    with pytest.raises(ValueError, match="phi"):
-        HCFCMAC(4, 0, 1, phi=-0.1)
-    with pytest.raises(ValueError):
-        HCFCMAC(4, 0, 1, neighbourhood=0)
-    with pytest.raises(ValueError):
-        HCFCMAC(4, 0, 1, memory="hashed")
+    x = np.linspace(0, 1, 20)
+    for kw, match in ((dict(n_clusters=0), "n_clusters"), (dict(phi=1.5), "phi"), (dict(phi=-0.1), "phi"),
+                      (dict(neighbourhood=0), "neighbourhood"), (dict(memory="hashed"), "memory"),
+                      (dict(axes="random"), "axes"), (dict(lr=0), "lr")):
+        with pytest.raises(ValueError, match=match):
+            HCFCMAC(**{"n_clusters": 4, "low": 0, "high": 1, **kw}).fit(x, x**2)
     h = HCFCMAC(4, 0, 1)
-    with pytest.raises(RuntimeError):
+    with pytest.raises(NotFittedError):
         h.predict(np.array([0.5]))
-    with pytest.raises(RuntimeError):
-        h.partial_fit(0.5, 1.0)
+    with pytest.raises(ValueError, match="distinct"):
+        h.partial_fit(0.5, 1.0)  # unfitted, clustered axes: the first batch has too few distinct values
+    with pytest.raises(ValueError, match="training data"):
+        h.initialize(1)
     with pytest.raises(ValueError, match="distinct"):
         h.fit(np.array([0.1, 0.1, 0.2]), np.array([1.0, 2.0, 3.0]))
-    x = np.linspace(0, 1, 20)
     h.fit(x, x**2)
     with pytest.raises(ValueError, match="outside the domain"):
         h.predict(np.array([1.2]))
-    with pytest.raises(ValueError):
-        h.fit(x, x**2, lr=0)
     with pytest.raises(ValueError, match="phi"):
         cluster_1d(x, x, 3, phi=2.0)
     with pytest.raises(ValueError):
@@ -99,11 +98,11 @@ def test_single_sample_multi_output_online():
     x = np.array([0.2, 0.7])
     t = np.array([1.0, -1.0, 0.5])
     X0 = np.random.default_rng(0).uniform(0, 1, (30, 2))
-    for m in (AlbusCMAC(0.1, 3, 0, 1, dims=2, n_outputs=3), FuzzyCMAC(4, 0, 1, dims=2, n_outputs=3),
-              HCFCMAC(4, 0, 1, dims=2, n_outputs=3, memory="sparse").fit_quantisation(X0, np.zeros((30, 3)))):
-        e = m.partial_fit(x, t, lr=0.5)
+    for m in (AlbusCMAC(0.1, 3, 0, 1, lr=0.5).initialize(2, 3), FuzzyCMAC(4, 0, 1, lr=0.5).initialize(2, 3),
+              HCFCMAC(4, 0, 1, memory="sparse", lr=0.5).fit_quantisation(X0, np.zeros((30, 3)))):
+        e = m.partial_fit(x, t).last_error_
         assert np.shape(e) == (1, 3)
         np.testing.assert_allclose(e[0], t)  # untrained model predicts 0
         assert m.predict(x).shape == (1, 3)
-    with pytest.raises(ValueError):
-        AlbusCMAC(0.1, 3, 0, 1, dims=2, n_outputs=3).partial_fit(x, t[:2])
+    with pytest.raises(ValueError, match="outputs"):
+        AlbusCMAC(0.1, 3, 0, 1).initialize(2, 3).partial_fit(x, t[:2])

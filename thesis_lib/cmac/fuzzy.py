@@ -13,199 +13,164 @@ Learning minimises ``E = ½‖y_d − y‖²`` (eq 4.17) by gradient descent. Wi
 * ``Δm_ij = lr_rf · p_j (f_j − y)·e · 2(x_i − m_ij)/σ_ij²``
 * ``Δσ_ij = lr_rf · p_j (f_j − y)·e · 2(x_i − m_ij)²/σ_ij³``
 
-(derived and checked with SymPy/finite differences in the ch04 notebook and tests). The normalised
-weights ``p_j`` are computed in log space so that inputs far from every centre cannot underflow to 0/0.
+(derived and checked with finite differences in the ch04 notebook and ``tests/test_cmac_hcfcmac.py``).
+One kernel, :meth:`FuzzyCMAC._kernel`, computes the forward pass and these gradients (mean over the rows
+it is given); ``gradients`` (one sample), the online step (``partial_fit``, ``batch_size=1``) and the
+batch step all use it. The normalised weights ``p_j`` are computed in log space
+(:func:`thesis_lib.membership.gaussian_log`) so that inputs far from every centre cannot underflow to 0/0.
+
+Estimator: ``FuzzyCMAC(n_mf=5, low=None, high=None, width=1.0, lr=0.5, lr_rf=0.0, epochs=1, batch_size=1,
+shuffle=False, clip=None, warm_start=False, random_state=None)``; conventions in :mod:`thesis_lib.cmac.base`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from thesis_lib import membership as M
 from thesis_lib import validation as V
 
-__all__ = ["FuzzyCMAC", "gaussian_log_activation", "softmax_masked"]
+from .base import CMACBase
+
+__all__ = ["FuzzyCMAC"]
 
 SIGMA_MIN = 1e-6
+#: Largest grid of receptive fields (every cell is active for every input, so cost grows with the grid).
+MAX_FUZZY_CELLS = 2**17
 
 
-def gaussian_log_activation(x: np.ndarray, centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
-    """log α = -Σ_i ((x_i - m_i)/σ_i)² for broadcastable arrays with the input dimension last."""
-    z = (x - centres) / widths
-    return -np.sum(z * z, axis=-1)
-
-
-def softmax_masked(logits: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
-    """Normalise exp(logits) along the last axis (masked entries get 0)."""
-    if mask is not None:
-        logits = np.where(mask, logits, -np.inf)
-    mx = np.max(logits, axis=-1, keepdims=True)
-    w = np.exp(logits - mx)
-    return w / w.sum(axis=-1, keepdims=True)
-
-
-class FuzzyCMAC:
+class FuzzyCMAC(CMACBase):
     """Fuzzy CMAC (FCMAC) on a uniform grid of Gaussian receptive fields with TSK consequents.
 
     Parameters
     ----------
     n_mf : int or sequence of int
         Membership functions (centres) per input dimension; cells = product of these.
-    low, high : float or array
-        Input domain; centres are spaced uniformly from ``low`` to ``high``.
+    low, high : float, sequence or None
+        Input domain; centres are spaced uniformly from ``low`` to ``high``. None: learned from ``X``.
     width : float
         Initial σ as a multiple of the centre spacing (σ = width · spacing).
-    lr_rf : float
-        Learning rate for the receptive-field centres and widths (0 freezes them).
-    clip : bool
-        Clip out-of-domain inputs instead of raising.
+    lr, lr_rf : float
+        Learning rates of the consequents and of the receptive-field centres and widths (0 freezes them).
+    epochs, batch_size, shuffle : int, int or None, bool
+        Passes in ``fit``; rows per gradient step (1: online, None: the mean over all rows).
+    clip : bool or None
+        Clip out-of-domain inputs instead of raising; None: clip iff the domain is learned.
+    warm_start : bool
+        ``fit`` on a fitted model continues from its parameters.
+    random_state : int, Generator or None
+        Seeds the shuffling.
     """
 
-    def __init__(self, n_mf, low=0.0, high=1.0, dims: int | None = None, n_outputs: int = 1,
-                 width: float = 1.0, lr_rf: float = 0.0, clip: bool = False):
-        self.dims, self.low, self.high, nm = V.per_dimension("n_mf", n_mf, low, high, dims)
-        self.n_mf = [V.positive("n_mf", v, integer=True, minimum=2, strict=False) for v in nm.tolist()]
-        self.n_outputs = V.positive("n_outputs", n_outputs, integer=True)
-        self.width = V.positive("width", width)
-        self.lr_rf = V.positive("lr_rf", lr_rf, strict=False)
-        if not isinstance(clip, bool):
-            raise TypeError("clip must be True or False")
-        self.clip = clip
-        axes = [np.linspace(lo, hi, n) for lo, hi, n in zip(self.low, self.high, self.n_mf, strict=True)]
-        spacing = np.array([(hi - lo) / (n - 1) for lo, hi, n in zip(self.low, self.high, self.n_mf, strict=True)])
+    def __init__(self, n_mf=5, low=None, high=None, width=1.0, lr=0.5, lr_rf=0.0, epochs=1, batch_size=1,
+                 shuffle=False, clip=None, warm_start=False, random_state=None):
+        self._store_params(locals())
+
+    # -------------------------------------------------------------- construction
+    def _check_params(self) -> None:
+        for v in np.atleast_1d(np.asarray(self.n_mf)).ravel().tolist():
+            V.positive("n_mf", v, integer=True, minimum=2, strict=False)
+        V.positive("width", self.width)
+        V.positive("lr_rf", self.lr_rf, strict=False)
+
+    def _build(self, X, Y) -> None:
+        _, lo, hi, nm = V.per_dimension("n_mf", self.n_mf, self.low_, self.high_, self.n_features_in_)
+        self.n_mf_ = [int(v) for v in nm.tolist()]
+        n_cells = int(np.prod(np.array(self.n_mf_, dtype=object)))
+        if n_cells > MAX_FUZZY_CELLS:
+            raise ValueError(f"a grid of {' x '.join(map(str, self.n_mf_))} = {n_cells} receptive fields exceeds "
+                             f"MAX_FUZZY_CELLS={MAX_FUZZY_CELLS} (every field is active for every input); "
+                             "reduce n_mf or the number of inputs")
+        axes = [np.linspace(a, b, n) for a, b, n in zip(lo, hi, self.n_mf_, strict=True)]
+        spacing = np.array([(b - a) / (n - 1) for a, b, n in zip(lo, hi, self.n_mf_, strict=True)])
         grid = np.meshgrid(*axes, indexing="ij")
-        self.centres = np.stack([g.ravel() for g in grid], axis=1)  # (C, dims)
-        self.widths = np.tile(self.width * spacing, (self.centres.shape[0], 1))  # (C, dims)
+        self.centres_ = np.stack([g.ravel() for g in grid], axis=1)  # (C, dims)
+        self.widths_ = np.tile(float(self.width) * spacing, (n_cells, 1))  # (C, dims)
         # TSK consequents: (C, dims+1, k): a_0j and a_ij
-        self.consequents = np.zeros((self.centres.shape[0], self.dims + 1, self.n_outputs))
-        self._touched = np.zeros(self.centres.shape[0], dtype=bool)
+        self.consequents_ = np.zeros((n_cells, self.n_features_in_ + 1, self.n_outputs_))
+        self._touched = np.zeros(n_cells, dtype=bool)
 
-    # -------------------------------------------------------------- bookkeeping
-    @property
-    def n_cells(self) -> int:
+    # -------------------------------------------------------------- size vocabulary
+    def _n_virtual(self) -> int:
         """Number of fuzzy cells (receptive fields), Π n_mf."""
-        return int(self.centres.shape[0])
+        return self.centres_.shape[0]
 
-    @property
-    def n_parameters(self) -> int:
-        """Stored numbers: TSK consequents plus centres and widths."""
-        return int(self.consequents.size + self.centres.size + self.widths.size)
-
-    @property
-    def n_touched(self) -> int:
+    def _n_touched(self) -> int:
         """Cells whose normalised activation exceeded 1e-3 for some training sample."""
         return int(self._touched.sum())
 
-    # -------------------------------------------------------------- forward
-    def _forward(self, X: np.ndarray):
-        logits = gaussian_log_activation(X[:, None, :], self.centres[None], self.widths[None])  # (n, C)
-        p = softmax_masked(logits)
+    def _n_parameters(self) -> int:
+        """TSK consequents plus centres and widths."""
+        return self.consequents_.size + self.centres_.size + self.widths_.size
+
+    # -------------------------------------------------------------- the kernel
+    def _kernel(self, X: np.ndarray, Y: np.ndarray | None = None, rf: bool = True):
+        """Forward pass, and with targets the gradients of E = ½‖y_d − y‖² averaged over the rows.
+
+        Returns ``(p, y, None)`` without targets and ``(p, E, grads)`` with them, where ``p`` (n, C) are the
+        normalised activations, ``E = Y − y`` (n, k) and ``grads`` has "consequents" and, if ``rf``,
+        "centres" and "widths" (the rules of the module docstring with the sign of ∂E/∂θ)."""
+        p = M.normalise_log(M.gaussian_log(X[:, None, :], self.centres_[None], self.widths_[None]))  # (n, C)
         Xa = np.concatenate([np.ones((X.shape[0], 1)), X], axis=1)  # (n, dims+1)
-        F = np.einsum("nd,cdk->nck", Xa, self.consequents)  # (n, C, k)
+        F = np.einsum("nd,cdk->nck", Xa, self.consequents_)  # (n, C, k)
         y = np.einsum("nc,nck->nk", p, F)
-        return p, F, y, Xa
+        if Y is None:
+            return p, y, None
+        n = X.shape[0]
+        E = Y - y
+        g = {"consequents": -np.einsum("nc,nd,nk->cdk", p, Xa, E) / n}
+        if rf:
+            common = p * np.einsum("nck,nk->nc", F - y[:, None, :], E)  # (n, C)
+            diff = X[:, None, :] - self.centres_[None]  # (n, C, dims)
+            g["centres"] = -np.einsum("nc,ncd->cd", common, 2 * diff) / n / self.widths_**2
+            g["widths"] = -np.einsum("nc,ncd->cd", common, 2 * diff**2) / n / self.widths_**3
+        return p, E, g
 
-    def _inputs(self, X) -> np.ndarray:
-        return V.check_domain(V.as_inputs(X, self.dims), self.low, self.high, self.clip)
+    def _step(self, X: np.ndarray, Y: np.ndarray, lr: float) -> np.ndarray:
+        """One gradient step on the mean gradient of the rows; returns their errors before the step."""
+        rf = self.lr_rf > 0
+        p, E, g = self._kernel(X, Y, rf)
+        self._touched |= (p > 1e-3).any(axis=0)
+        self.consequents_ -= lr * g["consequents"]
+        if rf:
+            self.centres_ -= self.lr_rf * g["centres"]
+            self.widths_ = np.maximum(self.widths_ - self.lr_rf * g["widths"], SIGMA_MIN)
+        return E
 
-    def predict(self, X) -> np.ndarray:
-        """Eq 4.6. Shape (n,) for one output, (n, k) otherwise."""
-        _, _, y, _ = self._forward(self._inputs(X))
-        return y[:, 0] if self.n_outputs == 1 else y
-
+    # -------------------------------------------------------------- public extras
     def normalised_activations(self, X) -> np.ndarray:
         """p_j(x) = α_j / Σ α, shape (n, n_cells)."""
-        return self._forward(self._inputs(X))[0]
+        return self._kernel(self._inputs(X))[0]
 
-    # -------------------------------------------------------------- gradients
     def gradients(self, x, y) -> dict[str, np.ndarray]:
         """∂E/∂θ for E = ½‖y_d − y(x)‖² at one sample, for all parameters (analytic, eqs above)."""
         X = self._inputs(x)
         if X.shape[0] != 1:
             raise ValueError("gradients() takes a single sample")
-        Y, _ = V.as_targets(np.reshape(y, (1, -1)), 1, self.n_outputs)
-        p, F, yy, Xa = self._forward(X)
-        e = (Y - yy)[0]  # (k,)
-        p = p[0]
-        common = p * ((F[0] - yy[0]) @ e)  # (C,)
-        diff = X[0] - self.centres
-        return {
-            "consequents": -(p[:, None, None] * Xa[0][None, :, None] * e[None, None, :]),
-            "centres": -(common[:, None] * 2 * diff / self.widths**2),
-            "widths": -(common[:, None] * 2 * diff**2 / self.widths**3),
-        }
+        Y, _ = V.as_targets(np.reshape(y, (1, -1)), 1, self.n_outputs_)
+        return self._kernel(X, Y)[2]
 
     def loss(self, x, y) -> float:
         yy = self.predict(x)
         return 0.5 * float(np.sum((np.reshape(y, np.shape(yy)) - yy) ** 2))
 
-    # -------------------------------------------------------------- learning
-    def _step_one(self, x: np.ndarray, y: np.ndarray, lr: float) -> np.ndarray:
-        """One online gradient step for a single sample (same rules as ``_step``); returns the error."""
-        diff = x - self.centres  # (C, dims)
-        z = diff / self.widths
-        logit = -(z * z).sum(axis=1)
-        p = np.exp(logit - logit.max())
-        p /= p.sum()
-        xa = np.concatenate([[1.0], x])
-        F = np.tensordot(xa, self.consequents, axes=(0, 1))  # (C, k)
-        yy = p @ F
-        e = y - yy
-        self._touched |= p > 1e-3
-        if self.lr_rf > 0:
-            common = p * ((F - yy) @ e)
-            cd = (2 * self.lr_rf) * common[:, None] * diff / self.widths**2
-            self.widths = np.maximum(self.widths + cd * diff / self.widths, SIGMA_MIN)
-            self.centres = self.centres + cd
-        self.consequents += lr * (p[:, None, None] * xa[None, :, None] * e[None, None, :])
-        return e
+    # -------------------------------------------------------------- estimator hooks
+    def _predict(self, X: np.ndarray) -> np.ndarray:
+        """Eq 4.6, (n, k)."""
+        return self._kernel(X)[1]
 
-    def _step(self, X: np.ndarray, Y: np.ndarray, lr: float) -> None:
-        if X.shape[0] == 1:
-            self._step_one(X[0], Y[0], lr)
-            return
-        p, F, yy, Xa = self._forward(X)
-        E = Y - yy  # (n, k)
-        n = X.shape[0]
-        self._touched |= (p > 1e-3).any(axis=0)
-        dA = np.einsum("nc,nd,nk->cdk", p, Xa, E) / n
-        if self.lr_rf > 0:
-            common = p * np.einsum("nck,nk->nc", F - yy[:, None, :], E)  # (n, C)
-            diff = X[:, None, :] - self.centres[None]  # (n, C, dims)
-            dm = np.einsum("nc,ncd->cd", common, 2 * diff) / n / self.widths**2
-            ds = np.einsum("nc,ncd->cd", common, 2 * diff**2) / n / self.widths**3
-            self.centres += self.lr_rf * dm
-            self.widths = np.maximum(self.widths + self.lr_rf * ds, SIGMA_MIN)
-        self.consequents += lr * dA
+    def _online(self, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+        lr = float(self.lr)
+        return np.concatenate([self._step(X[s : s + 1], Y[s : s + 1], lr) for s in range(X.shape[0])])
 
-    def partial_fit(self, x, y, lr: float = 0.5) -> np.ndarray:
-        """Online gradient step(s), one sample at a time; returns the errors before each step."""
-        lr = V.learning_rate("lr", lr)
-        X = self._inputs(x)
-        Y, was_1d = V.as_targets(y, X.shape[0], self.n_outputs)
-        errs = np.empty_like(Y)
-        for s in range(X.shape[0]):
-            errs[s] = Y[s] - self._forward(X[s : s + 1])[2][0]
-            self._step(X[s : s + 1], Y[s : s + 1], lr)
-        return errs[:, 0] if (was_1d and self.n_outputs == 1) else errs
-
-    def fit(self, X, y, epochs: int = 1, lr: float = 0.5, batch_size: int | None = 1,
-            shuffle: bool = False, seed: int | np.random.Generator | None = None, callback=None) -> FuzzyCMAC:
-        """Gradient learning for ``epochs`` passes (``batch_size=1``: online; ``None``: full-batch mean)."""
-        lr = V.learning_rate("lr", lr)
-        epochs = V.positive("epochs", epochs, integer=True, strict=False)
-        X = self._inputs(X)
-        Y, _ = V.as_targets(y, X.shape[0], self.n_outputs)
-        n = X.shape[0]
-        bs = n if batch_size is None else V.positive("batch_size", batch_size, integer=True)
-        rng = np.random.default_rng(seed)
-        for ep in range(epochs):
-            order = rng.permutation(n) if shuffle else np.arange(n)
+    def _train(self, X: np.ndarray, Y: np.ndarray, callback) -> None:
+        lr, n = float(self.lr), X.shape[0]
+        bs = n if self.batch_size is None else int(self.batch_size)
+        rng = self._rng()
+        for ep in range(int(self.epochs)):
+            order = rng.permutation(n) if self.shuffle else np.arange(n)
             for start in range(0, n, bs):
                 idx = order[start : start + bs]
                 self._step(X[idx], Y[idx], lr)
             if callback is not None:
                 callback(ep, self)
-        return self
-
-    def __repr__(self) -> str:
-        return f"FuzzyCMAC(n_mf={self.n_mf}, dims={self.dims}, n_outputs={self.n_outputs}, n_cells={self.n_cells})"

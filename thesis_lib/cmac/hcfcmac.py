@@ -43,6 +43,18 @@ the denominators, which 4.21 and 4.25 omit), with ``q_c = α_c w^σ_c / Σ α w^
 ``w^σ`` and ``σ`` are kept above small positive floors after every step. The active set is fixed by
 the grid (not by the learned centres), so ``y`` is smooth in the parameters; in ``x`` it jumps slightly
 when a cell enters or leaves the box (Gaussian tails make the jump small when N·D spans a few cells).
+One kernel, :meth:`HCFCMAC._grads_flat`, computes these gradients on flat active sets; the online step
+(``partial_fit``, ``batch_size=1``), the batch step (:class:`FixedSetTrainer`) and ``gradients`` use it.
+
+Estimator
+---------
+``HCFCMAC(n_clusters=5, low=None, high=None, neighbourhood=0.2, phi=0.5, width=1.0, lr=0.5, lr_rf=0.0,
+epochs=1, batch_size=1, shuffle=False, memory="auto", clip=None, init_bins=None, axes="clustered",
+warm_start=False, random_state=None)``; conventions in :mod:`thesis_lib.cmac.base`. ``fit`` builds the
+memory axes (``axes="clustered"``: phase 1 on the training data; ``"uniform"``: equal-width intervals of
+the domain, the ablation "same network, no clustering") and then learns. ``fit_quantisation(X, y)`` runs
+phase 1 alone (an untrained, fitted model that ``partial_fit`` can then train online). Default
+``n_clusters = 5``: the best arm size of Table 4.3.
 """
 
 from __future__ import annotations
@@ -52,11 +64,13 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy import sparse
 
+from thesis_lib import membership as M
 from thesis_lib import validation as V
 
-from .fuzzy import gaussian_log_activation
-from .memory import CellMemory, make_memory
+from .base import CMACBase
+from .memory import make_memory, resolve_kind
 
 __all__ = ["Clustering1D", "FixedSetTrainer", "HCFCMAC", "cluster_1d"]
 
@@ -89,6 +103,21 @@ class Clustering1D:
         return lab
 
 
+def _initial_clusters(x: np.ndarray, lo_d: float, D: float, init_bins):
+    """Eq 4.9: one initial cluster per distinct value (or per non-empty equal-width bin): (inv, lo, hi)."""
+    if init_bins is None:
+        uniq, inv = np.unique(x, return_inverse=True)
+        return inv, uniq, uniq
+    nb = V.positive("init_bins", init_bins, integer=True)
+    key = np.clip(np.floor((x - lo_d) / D * nb), 0, nb - 1).astype(np.int64)
+    _, inv = np.unique(key, return_inverse=True)
+    G = int(inv.max()) + 1
+    g_lo, g_hi = np.full(G, np.inf), np.full(G, -np.inf)
+    np.minimum.at(g_lo, inv, x)
+    np.maximum.at(g_hi, inv, x)
+    return inv, g_lo, g_hi
+
+
 def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None, high: float | None = None,
                y_range=None, init_bins: int | None = None) -> Clustering1D:
     """Hierarchical clustering of one input dimension (eqs 4.8–4.15), see the module docstring.
@@ -96,7 +125,7 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
     Parameters
     ----------
     x : (n,) inputs of this dimension; y : (n,) or (n, k) outputs.
-    n_clusters : M̂ ≥ 2, the number of memory cells (quantisation levels) of this dimension.
+    n_clusters : M̂ ≥ 1, the number of memory cells (quantisation levels) of this dimension.
     phi : φ1 ∈ [0, 1] (weight of the output difference); φ2 = 1 − phi weights the input distance.
     low, high : domain of the dimension (default: data range); used for ΔR normalisation and boundaries.
     y_range : per-output scale for ΔV (default: training range of each output; constant outputs use 1).
@@ -106,7 +135,7 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
         ``B`` equal-width bins (initial cluster = non-empty bin, V = mean output of its samples, R =
         midpoint of its members) -- a documented deviation that makes V a marginal mean again.
     """
-    M_hat = V.positive("n_clusters", n_clusters, integer=True, minimum=2, strict=False)
+    M_hat = V.positive("n_clusters", n_clusters, integer=True, minimum=1, strict=False)
     phi = float(phi)
     if not (0.0 <= phi <= 1.0) or not math.isfinite(phi):
         raise ValueError(f"phi (φ1) must lie in [0, 1], got {phi}")
@@ -121,281 +150,219 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
     if x.min() < lo_d or x.max() > hi_d:
         raise ValueError(f"training inputs fall outside the domain [{lo_d}, {hi_d}]")
     k = Y.shape[1]
-    if y_range is None:
-        yr = np.ptp(Y, axis=0)
-    else:
-        yr = np.broadcast_to(np.asarray(y_range, dtype=float), (k,)).copy()
+    yr = np.ptp(Y, axis=0) if y_range is None else np.broadcast_to(np.asarray(y_range, dtype=float), (k,)).copy()
     yr = np.where(yr > 0, yr, 1.0)
-    Yn = Y / yr
     D = hi_d - lo_d
-    if init_bins is None:
-        uniq, inv = np.unique(x, return_inverse=True)
-        g_lo = g_hi = uniq
-    else:
-        nb = V.positive("init_bins", init_bins, integer=True)
-        key = np.clip(np.floor((x - lo_d) / D * nb), 0, nb - 1).astype(np.int64)
-        _, inv = np.unique(key, return_inverse=True)
-        G = int(inv.max()) + 1
-        g_lo = np.full(G, np.inf)
-        g_hi = np.full(G, -np.inf)
-        np.minimum.at(g_lo, inv, x)
-        np.maximum.at(g_hi, inv, x)
-        uniq = (g_lo + g_hi) / 2
-    M0 = uniq.size
+    inv, g_lo, g_hi = _initial_clusters(x, lo_d, D, init_bins)
+    M0 = g_lo.size
     if M0 < M_hat:
-        raise ValueError(f"only {M0} distinct input values (initial clusters) but n_clusters={M_hat}; need at "
-                         "least n_clusters distinct training inputs in every dimension")
-    cnt = np.bincount(inv, minlength=M0).astype(float)
-    sy = np.stack([np.bincount(inv, weights=Yn[:, c], minlength=M0) for c in range(k)], axis=1)
-    un = (uniq - lo_d) / D  # normalised positions
-    p1, p2 = phi, 1.0 - phi
-    sqk = math.sqrt(k)
+        raise ValueError(f"only {M0} distinct input values (initial clusters) from n_samples = {x.size} but "
+                         f"n_clusters={M_hat}; need at least n_clusters distinct training inputs in every dimension")
+    # per-cluster state (the merges are sequential, so plain Python lists): count, sum of the normalised
+    # outputs (a k-tuple), smallest and largest member (normalised positions)
+    C = np.bincount(inv, minlength=M0).astype(float).tolist()
+    S = [tuple(r) for r in np.stack([np.bincount(inv, weights=Y[:, c] / yr[c], minlength=M0)
+                                     for c in range(k)], axis=1).tolist()]
+    LO, HI = ((g_lo - lo_d) / D).tolist(), ((g_hi - lo_d) / D).tolist()
+    p1, p2, sqk = phi, 1.0 - phi, math.sqrt(k)
 
-    lo_l = ((g_lo - lo_d) / D).tolist()
-    hi_l = ((g_hi - lo_d) / D).tolist()
-    cnt_l = cnt.tolist()
-    if k == 1:
-        sy_l = sy[:, 0].tolist()
-        Vv = (sy[:, 0] / cnt).tolist()
-    else:
-        sy_a = sy.copy()
-        Vv = list(sy_a / cnt[:, None])
-    R = ((np.asarray(lo_l) + np.asarray(hi_l)) / 2).tolist()
+    def cost(a: int, b: int) -> float:
+        """Eq 4.12: φ1·ΔV + φ2·ΔR on normalised outputs (V = mean, 4.10) and midpoints (R, corrected 4.11)."""
+        dv = math.sqrt(sum((sa / C[a] - sb / C[b]) ** 2 for sa, sb in zip(S[a], S[b], strict=True))) / sqk
+        return p1 * dv + p2 * abs((LO[a] + HI[a]) / 2 - (LO[b] + HI[b]) / 2)
+
     nxt = list(range(1, M0)) + [-1]
     prv = [-1] + list(range(M0 - 1))
     ver = [0] * M0
-
-    if k == 1:
-        Va = np.asarray(Vv)
-        dV = np.abs(Va[1:] - Va[:-1])
-    else:
-        Va = np.asarray(Vv)
-        dV = np.sqrt(((Va[1:] - Va[:-1]) ** 2).sum(axis=1)) / sqk
-    Ra = np.asarray(R)
-    del un
-    c0 = p1 * dV + p2 * np.abs(Ra[1:] - Ra[:-1])
-    zeros = [0] * (M0 - 1)
-    heap = list(zip(c0.tolist(), range(M0 - 1), zeros, range(1, M0), zeros, strict=True))
+    heap = [(cost(a, a + 1), a, 0, a + 1, 0) for a in range(M0 - 1)]
     heapq.heapify(heap)
-    pop, push = heapq.heappop, heapq.heappush
     history: list[tuple[int, int, float]] = []
-    for _ in range(M0 - M_hat):
+    for _ in range(M0 - M_hat):  # eq 4.14: merge the cheapest adjacent pair (heap, lazy invalidation)
         while True:
-            c, a, va, b, vb = pop(heap)
+            c, a, va, b, vb = heapq.heappop(heap)
             if ver[a] == va and ver[b] == vb:
                 break
-        # merge b (right) into a (left)
-        cnt_l[a] += cnt_l[b]
-        hi_l[a] = hi_l[b]
-        R[a] = (lo_l[a] + hi_l[a]) / 2
-        if k == 1:
-            sy_l[a] += sy_l[b]
-            Vv[a] = sy_l[a] / cnt_l[a]
-        else:
-            sy_a[a] = sy_a[a] + sy_a[b]
-            Vv[a] = sy_a[a] / cnt_l[a]
+        C[a] += C[b]
+        S[a] = tuple(u + v for u, v in zip(S[a], S[b], strict=True))
+        HI[a] = HI[b]
         ver[a] += 1
         ver[b] = -1
-        nb = nxt[b]
-        nxt[a] = nb
-        if nb != -1:
-            prv[nb] = a
+        nxt[a] = nxt[b]
+        if nxt[a] != -1:
+            prv[nxt[a]] = a
         history.append((a, b, c))
-        pa = prv[a]
-        for left, right in ((pa, a), (a, nb)):
-            if left == -1 or right == -1:
-                continue
-            if k == 1:
-                dv = abs(Vv[left] - Vv[right])
-            else:
-                dv = math.sqrt(float(((Vv[left] - Vv[right]) ** 2).sum())) / sqk
-            push(heap, (p1 * dv + p2 * abs(R[left] - R[right]), left, ver[left], right, ver[right]))
+        for left, right in ((prv[a], a), (a, nxt[a])):
+            if left != -1 and right != -1:
+                heapq.heappush(heap, (cost(left, right), left, ver[left], right, ver[right]))
 
-    order = []
-    node = 0
-    while node != -1:
-        order.append(node)
-        node = nxt[node]
-    ids = np.asarray(order)
-    cnt_f = np.asarray(cnt_l)[ids]
-    if k == 1:
-        vals = (np.asarray(sy_l)[ids] / cnt_f)[:, None] * yr
-    else:
-        vals = sy_a[ids] / cnt_f[:, None] * yr
-    lo_f = np.asarray(lo_l)[ids] * D + lo_d
-    hi_f = np.asarray(hi_l)[ids] * D + lo_d
-    cent = (np.asarray(lo_l)[ids] + np.asarray(hi_l)[ids]) / 2 * D + lo_d
+    ids = [0]
+    while nxt[ids[-1]] != -1:
+        ids.append(nxt[ids[-1]])
+    ids = np.asarray(ids)
+    cnt = np.asarray(C)[ids]
+    vals = np.asarray([S[i] for i in ids.tolist()]) / cnt[:, None] * yr
+    lo_f = np.asarray(LO)[ids] * D + lo_d
+    hi_f = np.asarray(HI)[ids] * D + lo_d
+    cent = (np.asarray(LO)[ids] + np.asarray(HI)[ids]) / 2 * D + lo_d
     bounds = np.concatenate([[lo_d], (hi_f[:-1] + lo_f[1:]) / 2, [hi_d]])
     labels = np.searchsorted(ids, np.arange(M0), side="right") - 1
-    return Clustering1D(centroids=cent, values=vals, counts=cnt_f.astype(int), lo=lo_f, hi=hi_f,
-                        boundaries=bounds, distinct=uniq, labels=labels, history=history)
+    distinct = g_lo if init_bins is None else (g_lo + g_hi) / 2
+    return Clustering1D(centroids=cent, values=vals, counts=cnt.astype(int), lo=lo_f, hi=hi_f,
+                        boundaries=bounds, distinct=distinct, labels=labels, history=history)
 
 
 # ==============================================================================================
 # phase 2: the network
 # ==============================================================================================
-class HCFCMAC:
-    """HCFCMAC network; see the module docstring for the model and the thesis equations.
+class HCFCMAC(CMACBase):
+    """HCFCMAC network (a scikit-learn regressor); see the module docstring for the model and the equations.
 
     Parameters
     ----------
     n_clusters : int or sequence
-        M̂, memory cells per input dimension (≥ 2).
-    low, high : float or array
-        Input domain (D = high − low enters the neighbourhood 4.29–4.30).
-    phi : float in [0, 1]
-        φ1 of eq 4.12 (φ2 = 1 − φ1).
+        M̂, memory cells per input dimension (≥ 1; one cell makes that input irrelevant).
+    low, high : float, sequence or None
+        Input domain (D = high − low enters the neighbourhood 4.29–4.30); None: learned from ``X``.
     neighbourhood : float > 0
         N of eqs 4.29–4.30: relative size of the activation box.
+    phi : float in [0, 1]
+        φ1 of eq 4.12 (φ2 = 1 − φ1).
     width : float > 0
         Initial receptive-field width as a multiple of the local centroid spacing.
-    lr_rf : float ≥ 0
-        Learning rate for receptive-field centres and widths (0 freezes them).
-    memory : {"dense", "sparse"}
-        Cell table; "sparse" allocates only cells that were updated.
-    clip : bool
-        Clip out-of-domain inputs instead of raising ValueError.
+    lr, lr_rf : float
+        Learning rate of w^m, w^σ (eqs 4.20–4.21) and of the receptive-field centres and widths (0 freezes them).
+    epochs, batch_size, shuffle : int, int or None, bool
+        Passes in ``fit``; 1: online gradient descent; b or None (all rows): each cell's update is the mean
+        over the samples of the batch that activate it.
+    memory : {"auto", "dense", "sparse"}
+        Cell table; "sparse" allocates only cells that were updated; "auto": dense unless large.
+    clip : bool or None
+        Clip out-of-domain inputs instead of raising ValueError; None: clip iff the domain is learned.
     init_bins : int, optional
         Pre-group each input into this many equal-width bins before clustering (see :func:`cluster_1d`);
         None follows the thesis (one initial cluster per distinct value).
+    axes : {"clustered", "uniform"}
+        Memory axes from the hierarchical clustering (the thesis) or uniform (ablation).
+    warm_start : bool
+        ``fit`` on a fitted model keeps its axes and cells and continues learning.
+    random_state : int, Generator or None
+        Seeds the shuffling.
     """
 
     W_SIGMA_MIN = 1e-3
 
-    def __init__(self, n_clusters, low=0.0, high=1.0, dims: int | None = None, n_outputs: int = 1,
-                 phi: float = 0.5, neighbourhood: float = 0.2, width: float = 1.0, lr_rf: float = 0.0,
-                 memory: str = "dense", clip: bool = False, init_bins: int | None = None):
-        self.dims, self.low, self.high, nc = V.per_dimension("n_clusters", n_clusters, low, high, dims)
-        self.n_clusters = [V.positive("n_clusters", v, integer=True, minimum=2, strict=False) for v in nc.tolist()]
-        self.n_outputs = V.positive("n_outputs", n_outputs, integer=True)
-        phi = V.positive("phi", phi, minimum=0.0, strict=False)
+    def __init__(self, n_clusters=5, low=None, high=None, neighbourhood=0.2, phi=0.5, width=1.0, lr=0.5,
+                 lr_rf=0.0, epochs=1, batch_size=1, shuffle=False, memory="auto", clip=None, init_bins=None,
+                 axes="clustered", warm_start=False, random_state=None):
+        self._store_params(locals())
+
+    # ------------------------------------------------------------------ construction (phase 1)
+    def _check_params(self) -> None:
+        for v in np.atleast_1d(np.asarray(self.n_clusters)).ravel().tolist():
+            V.positive("n_clusters", v, integer=True, minimum=1, strict=False)
+        phi = V.positive("phi", self.phi, minimum=0.0, strict=False)
         if phi > 1.0:
             raise ValueError(f"phi (φ1) must lie in [0, 1], got {phi}")
-        self.phi = phi
-        self.neighbourhood = V.positive("neighbourhood", neighbourhood)
-        self.width = V.positive("width", width)
-        self.lr_rf = V.positive("lr_rf", lr_rf, strict=False)
-        if memory not in ("dense", "sparse"):
-            raise ValueError(f"memory must be 'dense' or 'sparse', got {memory!r}")
-        if not isinstance(clip, bool):
-            raise TypeError("clip must be True or False")
-        self.memory_kind = memory
-        self.clip = clip
-        self.init_bins = None if init_bins is None else V.positive("init_bins", init_bins, integer=True)
-        k, J = self.n_outputs, self.dims
-        self.layout = {"w_m": slice(0, k), "w_sigma": slice(k, k + 1), "centre": slice(k + 1, k + 1 + J),
-                       "width": slice(k + 1 + J, k + 1 + 2 * J)}
-        self.row_width = k + 1 + 2 * J
-        self.n_virtual = int(np.prod(np.array(self.n_clusters, dtype=object)))
-        self.clusterings: list[Clustering1D] | None = None
-        self.centroids: list[np.ndarray] | None = None
-        self.memory: CellMemory | None = None
+        V.positive("neighbourhood", self.neighbourhood)
+        V.positive("width", self.width)
+        V.positive("lr_rf", self.lr_rf, strict=False)
+        resolve_kind(self.memory, 1, 1, allowed=("dense", "sparse"))
+        if self.init_bins is not None:
+            V.positive("init_bins", self.init_bins, integer=True)
+        if self.axes not in ("clustered", "uniform"):
+            raise ValueError(f"axes must be 'clustered' or 'uniform', got {self.axes!r}")
 
-    # ------------------------------------------------------------------ phase 1
+    def _build(self, X, Y) -> None:
+        _, lo, hi, nc = V.per_dimension("n_clusters", self.n_clusters, self.low_, self.high_, self.n_features_in_)
+        k, J = self.n_outputs_, self.n_features_in_
+        self.layout_ = {"w_m": slice(0, k), "w_sigma": slice(k, k + 1), "centre": slice(k + 1, k + 1 + J),
+                        "width": slice(k + 1 + J, k + 1 + 2 * J)}
+        self.row_width_ = k + 1 + 2 * J
+        if self.axes == "uniform":
+            self.clusterings_ = None
+            cents = []
+            for a, b, m in zip(lo, hi, nc.tolist(), strict=True):
+                e = np.linspace(a, b, int(m) + 1)
+                cents.append((e[:-1] + e[1:]) / 2)
+            self.set_centroids(cents)
+            return
+        if X is None:
+            raise ValueError("axes='clustered' needs training data: call fit or fit_quantisation(X, y)")
+        self.clusterings_ = [cluster_1d(X[:, j], Y, int(nc[j]), float(self.phi), lo[j], hi[j],
+                                        init_bins=self.init_bins) for j in range(J)]
+        self._set_axes([c.centroids for c in self.clusterings_], [c.boundaries for c in self.clusterings_])
+
     def fit_quantisation(self, X, y) -> HCFCMAC:
-        """Build the non-uniform memory axes by hierarchical clustering (eqs 4.8–4.15); resets the memory."""
-        X = V.check_domain(V.as_inputs(X, self.dims), self.low, self.high, self.clip)
-        Y, _ = V.as_targets(y, X.shape[0], self.n_outputs)
-        self.clusterings = [cluster_1d(X[:, j], Y, self.n_clusters[j], self.phi, self.low[j], self.high[j],
-                                       init_bins=self.init_bins) for j in range(self.dims)]
-        self._set_axes([c.centroids for c in self.clusterings], [c.boundaries for c in self.clusterings])
+        """Phase 1 alone: the memory axes (eqs 4.8–4.15) and an untrained memory; returns ``self``."""
+        self._check_params()
+        self._check_common()
+        X, Y = self._validate_Xy(X, y, reset=True)
+        self._initialise(X.shape[1], Y.shape[1], X, Y)
         return self
 
     def set_centroids(self, centroids) -> HCFCMAC:
-        """Use given memory axes (e.g. uniform ones, for the Fig 4.3 comparison); resets the memory."""
-        if len(centroids) != self.dims:
-            raise ValueError(f"need one centroid array per input dimension ({self.dims})")
+        """Use given memory axes (one increasing array per input) on a fitted model; resets the memory."""
+        if len(centroids) != self.n_features_in_:
+            raise ValueError(f"need one centroid array per input dimension ({self.n_features_in_})")
         cents, bounds = [], []
         for j, c in enumerate(centroids):
             c = np.asarray(c, dtype=float).ravel()
-            if c.size < 2 or np.any(np.diff(c) <= 0):
-                raise ValueError(f"centroids of dimension {j} must be strictly increasing with >= 2 entries")
-            if c[0] < self.low[j] or c[-1] > self.high[j]:
-                raise ValueError(f"centroids of dimension {j} must lie inside [{self.low[j]}, {self.high[j]}]")
+            if c.size < 1 or np.any(np.diff(c) <= 0):
+                raise ValueError(f"centroids of dimension {j} must be strictly increasing with >= 1 entries")
+            if c[0] < self.low_[j] or c[-1] > self.high_[j]:
+                raise ValueError(f"centroids of dimension {j} must lie inside [{self.low_[j]}, {self.high_[j]}]")
             cents.append(c)
-            bounds.append(np.concatenate([[self.low[j]], (c[:-1] + c[1:]) / 2, [self.high[j]]]))
-        self.clusterings = None
-        self.n_clusters = [c.size for c in cents]
+            bounds.append(np.concatenate([[self.low_[j]], (c[:-1] + c[1:]) / 2, [self.high_[j]]]))
         self._set_axes(cents, bounds)
         return self
 
-    @classmethod
-    def uniform(cls, n_clusters, low=0.0, high=1.0, **kw) -> HCFCMAC:
-        """An HCFCMAC whose axes are uniform (cell centres of equal-width intervals): the ablation
-        'same network, no clustering'."""
-        net = cls(n_clusters, low, high, **kw)
-        cents = []
-        for j in range(net.dims):
-            m = net.n_clusters[j]
-            e = np.linspace(net.low[j], net.high[j], m + 1)
-            cents.append((e[:-1] + e[1:]) / 2)
-        return net.set_centroids(cents)
-
     def _set_axes(self, cents: list[np.ndarray], bounds: list[np.ndarray]) -> None:
-        self.centroids = cents
-        self.boundaries = bounds
+        self.centroids_ = cents
+        self.boundaries_ = bounds
+        self.n_clusters_ = [c.size for c in cents]
         sig = []
         for j, c in enumerate(cents):
-            d = np.diff(c)
+            d = np.diff(c) if c.size > 1 else np.array([self.high_[j] - self.low_[j]])  # one cell: the domain
             s = np.empty_like(c)
             s[0], s[-1] = d[0], d[-1]
             if c.size > 2:
                 s[1:-1] = 0.5 * (d[:-1] + d[1:])
-            sig.append(np.maximum(self.width * s, 1e-9 * (self.high[j] - self.low[j])))
+            sig.append(np.maximum(float(self.width) * s, 1e-9 * (self.high_[j] - self.low_[j])))
         self._sigma0 = sig
         self._shape = tuple(c.size for c in cents)
-        self.n_virtual = int(np.prod(np.array(self._shape, dtype=object)))
-        strides = [1] * self.dims
-        for j in range(self.dims - 2, -1, -1):
+        n_virtual = int(np.prod(np.array(self._shape, dtype=object)))
+        strides = [1] * len(cents)
+        for j in range(len(cents) - 2, -1, -1):
             strides[j] = strides[j + 1] * self._shape[j + 1]
         self._strides = np.array(strides, dtype=np.int64)
-        self.memory = make_memory(self.memory_kind, self.n_virtual, self.row_width, self._default_rows)
+        kind = resolve_kind(self.memory, n_virtual, self.row_width_, allowed=("dense", "sparse"))
+        self.memory_ = make_memory(kind, n_virtual, self.row_width_, self._default_rows)
 
     def _default_rows(self, ids: np.ndarray) -> np.ndarray:
         ids = np.asarray(ids, dtype=np.int64)
-        coords = np.stack(np.unravel_index(ids, self._shape), axis=1) if ids.size else np.zeros((0, self.dims), int)
-        out = np.zeros((ids.size, self.row_width))
-        out[:, self.layout["w_sigma"]] = 1.0
-        for j in range(self.dims):
-            out[:, self.layout["centre"].start + j] = self.centroids[j][coords[:, j]]
-            out[:, self.layout["width"].start + j] = self._sigma0[j][coords[:, j]]
+        J = self.n_features_in_
+        coords = np.stack(np.unravel_index(ids, self._shape), axis=1) if ids.size else np.zeros((0, J), int)
+        out = np.zeros((ids.size, self.row_width_))
+        out[:, self.layout_["w_sigma"]] = 1.0
+        for j in range(J):
+            out[:, self.layout_["centre"].start + j] = self.centroids_[j][coords[:, j]]
+            out[:, self.layout_["width"].start + j] = self._sigma0[j][coords[:, j]]
         return out
 
-    def _require_axes(self) -> None:
-        if self.centroids is None:
-            raise RuntimeError("HCFCMAC has no quantisation yet: call fit_quantisation(X, y) (or fit) first")
-
     # ------------------------------------------------------------------ geometry
-    @property
-    def n_cells(self) -> int:
-        """Allocated cells (Π M̂_j for dense memory, touched cells for sparse)."""
-        self._require_axes()
-        return self.memory.n_cells
-
-    @property
-    def n_touched(self) -> int:
-        self._require_axes()
-        return self.memory.n_touched
-
-    def _inputs(self, X) -> np.ndarray:
-        return V.check_domain(V.as_inputs(X, self.dims), self.low, self.high, self.clip)
-
     def quantize(self, X) -> np.ndarray:
         """Winner cell index per dimension, eq 4.16 (interval of the decision function 4.15): (n, dims)."""
-        self._require_axes()
-        X = self._inputs(X)
-        return self._winner(X)
+        return self._winner(self._inputs(X))
 
     def _winner(self, X: np.ndarray) -> np.ndarray:
         out = np.empty(X.shape, dtype=np.int64)
-        for j in range(self.dims):
-            out[:, j] = np.clip(np.searchsorted(self.boundaries[j], X[:, j], side="right") - 1,
+        for j in range(X.shape[1]):
+            out[:, j] = np.clip(np.searchsorted(self.boundaries_[j], X[:, j], side="right") - 1,
                                 0, self._shape[j] - 1)
         return out
 
     def active(self, X) -> tuple[np.ndarray, np.ndarray]:
         """Active cell ids and validity mask, both (n, K): the neighbourhood of eqs 4.29–4.30."""
-        self._require_axes()
         return self._active(self._inputs(X))
 
     def _active(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -406,32 +373,29 @@ class HCFCMAC:
         maxima (which, in 5-D, can be a thousand times larger). Padding entries repeat the winner cell
         and are masked out.
         """
-        n = X.shape[0]
+        n, J = X.shape
         win = self._winner(X)
-        starts = np.empty((n, self.dims), dtype=np.int64)
-        counts = np.empty((n, self.dims), dtype=np.int64)
-        for j in range(self.dims):
-            half = 0.5 * self.neighbourhood * (self.high[j] - self.low[j])
-            c = self.centroids[j]
-            st = np.searchsorted(c, X[:, j] - half, side="left")
-            sp = np.searchsorted(c, X[:, j] + half, side="right")
-            st = np.minimum(st, win[:, j])
-            sp = np.maximum(sp, win[:, j] + 1)
+        starts = np.empty((n, J), dtype=np.int64)
+        counts = np.empty((n, J), dtype=np.int64)
+        for j in range(J):
+            half = 0.5 * self.neighbourhood * (self.high_[j] - self.low_[j])
+            c = self.centroids_[j]
+            st = np.minimum(np.searchsorted(c, X[:, j] - half, side="left"), win[:, j])
+            sp = np.maximum(np.searchsorted(c, X[:, j] + half, side="right"), win[:, j] + 1)
             starts[:, j] = st
             counts[:, j] = sp - st
         sizes = np.prod(counts, axis=1)
         K = int(sizes.max()) if n else 1
-        k = np.arange(K)[None, :]
-        mask = k < sizes[:, None]
+        kk = np.arange(K)[None, :]
+        mask = kk < sizes[:, None]
         ids = np.zeros((n, K), dtype=np.int64)
         radix = np.ones(n, dtype=np.int64)
-        for j in range(self.dims - 1, -1, -1):  # last axis varies fastest
-            digit = (k // radix[:, None]) % counts[:, j : j + 1]
+        for j in range(J - 1, -1, -1):  # last axis varies fastest
+            digit = (kk // radix[:, None]) % counts[:, j : j + 1]
             ids += (starts[:, j : j + 1] + digit) * self._strides[j]
             radix = radix * counts[:, j]
-        winner_id = (win * np.asarray(self._strides)[None, :]).sum(axis=1)
-        ids = np.where(mask, ids, winner_id[:, None])
-        return ids, mask
+        winner_id = (win * self._strides[None, :]).sum(axis=1)
+        return np.where(mask, ids, winner_id[:, None]), mask
 
     def _active_flat(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Active cells without padding: (sample index, cell id, row pointer), samples in order.
@@ -443,181 +407,122 @@ class HCFCMAC:
         ptr = np.concatenate([[0], np.cumsum(mask.sum(axis=1))])
         return samp, ids[mask], ptr
 
-    # ------------------------------------------------------------------ forward
+    # ------------------------------------------------------------------ the kernel
     def _forward_flat(self, X: np.ndarray, samp: np.ndarray, P: np.ndarray, ptr: np.ndarray):
         """Output of the weighted-ratio model on flat active sets: q (c,), y (n, k) and the row fields."""
-        L = self.layout
+        L = self.layout_
         wm, ws = P[:, L["w_m"]], P[:, L["w_sigma"]][:, 0]
         m, s = P[:, L["centre"]], P[:, L["width"]]
-        logit = np.log(ws) + gaussian_log_activation(X[samp], m, s)
+        logit = np.log(ws) + M.gaussian_log(X[samp], m, s)
         starts = ptr[:-1]
         w = np.exp(logit - np.maximum.reduceat(logit, starts)[samp])
         q = w / np.add.reduceat(w, starts)[samp]
         y = np.add.reduceat(q[:, None] * wm, starts, axis=0)
         return q, y, wm, ws, m, s
 
-    def predict(self, X) -> np.ndarray:
-        """Network output (see the module docstring). Shape (n,) or (n, k)."""
-        self._require_axes()
-        X = self._inputs(X)
-        samp, cells, ptr = self._active_flat(X)
-        y = self._forward_flat(X, samp, self.memory.read(cells), ptr)[1]
-        return y[:, 0] if self.n_outputs == 1 else y
-
-    def activation_weights(self, X) -> tuple[np.ndarray, np.ndarray]:
-        """Active cell ids (n, K) and their normalised weights q = α w^σ / Σ α w^σ (n, K; 0 where inactive).
-
-        One w^m step at x changes y(x) by lr·e·Σ q², so per-sample learning of w^m contracts the error
-        iff 0 < lr < 2/Σ q² (see the ch04 notebook)."""
-        self._require_axes()
-        X = self._inputs(X)
-        ids, mask = self._active(X)
-        samp = np.nonzero(mask)[0]
-        ptr = np.concatenate([[0], np.cumsum(mask.sum(axis=1))])
-        q_flat = self._forward_flat(X, samp, self.memory.read(ids[mask]), ptr)[0]
-        q = np.zeros(mask.shape)
-        q[mask] = q_flat
-        return ids, q
-
-    def _grads_flat(self, X, Y, samp, P, ptr) -> tuple[np.ndarray, np.ndarray]:
+    def _grads_flat(self, X, Y, samp, P, ptr, rf: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """Gradient of E = ½‖y_d − y‖² w.r.t. each flat active row (c, row_width), and the errors (n, k).
 
-        These are the rules 4.20-4.25 with the squares the print drops (see the ch04 notebook)."""
+        These are the rules 4.20-4.25 with the squares the print drops (see the ch04 notebook); without
+        ``rf`` the centre and width columns are left at 0."""
         q, y, wm, ws, m, s = self._forward_flat(X, samp, P, ptr)
         E = Y - y
         Es = E[samp]
         common = q * np.einsum("ck,ck->c", wm - y[samp], Es)
         G = np.zeros_like(P)
-        L = self.layout
+        L = self.layout_
         G[:, L["w_m"]] = -q[:, None] * Es
         G[:, L["w_sigma"]] = -(common / ws)[:, None]
-        diff = X[samp] - m
-        G[:, L["centre"]] = -common[:, None] * 2 * diff / s**2
-        G[:, L["width"]] = -common[:, None] * 2 * diff**2 / s**3
+        if rf:
+            diff = X[samp] - m
+            G[:, L["centre"]] = -common[:, None] * 2 * diff / s**2
+            G[:, L["width"]] = -common[:, None] * 2 * diff**2 / s**3
         return G, E
 
-    def gradients(self, x, y) -> tuple[np.ndarray, np.ndarray]:
-        """(active cell ids, ∂E/∂row) for one sample: E = ½‖y_d − y(x)‖², rows laid out as ``layout``."""
-        self._require_axes()
-        X = self._inputs(x)
-        if X.shape[0] != 1:
-            raise ValueError("gradients() takes a single sample")
-        Y, _ = V.as_targets(np.reshape(y, (1, -1)), 1, self.n_outputs)
-        samp, cells, ptr = self._active_flat(X)
-        G, _ = self._grads_flat(X, Y, samp, self.memory.read(cells), ptr)
-        return cells, G
-
-    # ------------------------------------------------------------------ learning
     def _lr_vector(self, lr: float) -> np.ndarray:
-        v = np.full(self.row_width, lr)
-        v[self.layout["centre"]] = self.lr_rf
-        v[self.layout["width"]] = self.lr_rf
+        v = np.full(self.row_width_, float(lr))
+        v[self.layout_["centre"]] = self.lr_rf
+        v[self.layout_["width"]] = self.lr_rf
         return v
 
     def _clamp(self, rows: np.ndarray) -> None:
-        d = self.memory.data
-        ws = self.layout["w_sigma"].start
+        """Floors after every step: w^σ ≥ W_SIGMA_MIN, σ ≥ 1e-6·D."""
+        d = self.memory_.data
+        ws = self.layout_["w_sigma"].start
         d[rows, ws] = np.maximum(d[rows, ws], self.W_SIGMA_MIN)
-        wsl = self.layout["width"]
-        floor = 1e-6 * (self.high - self.low)
-        d[np.ix_(rows, np.arange(wsl.start, wsl.stop))] = np.maximum(d[np.ix_(rows, np.arange(wsl.start, wsl.stop))],
-                                                                     floor)
+        cols = np.arange(self.layout_["width"].start, self.layout_["width"].stop)
+        d[np.ix_(rows, cols)] = np.maximum(d[np.ix_(rows, cols)], 1e-6 * (self.high_ - self.low_))
 
-    def partial_fit(self, x, y, lr: float = 0.5) -> np.ndarray:
-        """Online learning, one sample at a time (needs the quantisation); returns the errors."""
-        self._require_axes()
-        lr = V.learning_rate("lr", lr)
-        X = self._inputs(x)
-        Y, was_1d = V.as_targets(y, X.shape[0], self.n_outputs)
-        ids, mask = self._active(X)
-        rows = self.memory.rows(ids, insert=True)
-        errs = self._online(X, Y, rows, mask, np.arange(X.shape[0]), self._lr_vector(lr))
-        return errs[:, 0] if (was_1d and self.n_outputs == 1) else errs
+    # ------------------------------------------------------------------ public extras
+    def activation_weights(self, X) -> tuple[np.ndarray, np.ndarray]:
+        """Active cell ids (n, K) and their normalised weights q = α w^σ / Σ α w^σ (n, K; 0 where inactive).
 
-    def _online(self, X, Y, rows, mask, order, lrv) -> np.ndarray:
-        """Per-sample gradient steps (the same rules as ``_grads``, specialised for one sample)."""
-        data = self.memory.data
-        k, J = self.n_outputs, self.dims
-        c0, c1 = k + 1, k + 1 + J
-        lr, lr_rf = float(lrv[0]), float(self.lr_rf)
-        floor = 1e-6 * (self.high - self.low)
-        wmin = self.W_SIGMA_MIN
-        errs = np.empty_like(Y)
-        for s in order:
-            r = rows[s][mask[s]]
-            P = data[r]
-            wm, ws = P[:, :k], P[:, k]
-            m, sg = P[:, c0:c1], P[:, c1:]
-            diff = X[s] - m
-            z = diff / sg
-            logit = np.log(ws) - (z * z).sum(axis=1)
-            q = np.exp(logit - logit.max())
-            q /= q.sum()
-            yhat = q @ wm
-            e = Y[s] - yhat
-            common = q * ((wm - yhat) @ e)
-            P[:, :k] += lr * q[:, None] * e
-            P[:, k] = np.maximum(ws + lr * common / ws, wmin)
-            if lr_rf > 0:
-                cd = (2 * lr_rf) * common[:, None] * diff / (sg * sg)
-                P[:, c1:] = np.maximum(sg + cd * diff / sg, floor)
-                P[:, c0:c1] = m + cd
-            data[r] = P
-            errs[s] = e
-        return errs
-
-    def fit(self, X, y, epochs: int = 1, lr: float = 0.5, batch_size: int | None = 1,
-            refit_quantisation: bool = False, shuffle: bool = False,
-            seed: int | np.random.Generator | None = None, callback=None) -> HCFCMAC:
-        """Build the quantisation (if absent or ``refit_quantisation``) and learn for ``epochs`` passes.
-
-        ``batch_size=1`` is online gradient descent; otherwise each cell's update is averaged over the
-        samples of the batch that activate it (vectorised, like ``AlbusCMAC.fit``); ``None`` means one
-        batch of all samples (see :class:`FixedSetTrainer` to run many such epochs with changing targets).
-        """
-        lr = V.learning_rate("lr", lr)
-        epochs = V.positive("epochs", epochs, integer=True, strict=False)
+        One w^m step at x changes y(x) by lr·e·Σ q², so per-sample learning of w^m contracts the error
+        iff 0 < lr < 2/Σ q² (see the ch04 notebook)."""
         X = self._inputs(X)
-        Y, _ = V.as_targets(y, X.shape[0], self.n_outputs)
-        if self.centroids is None or refit_quantisation:
-            self.fit_quantisation(X, Y)
-        n = X.shape[0]
-        bs = n if batch_size is None else V.positive("batch_size", batch_size, integer=True)
-        rng = np.random.default_rng(seed)
-        if bs == 1:
-            ids, mask = self._active(X)
-            rows = self.memory.rows(ids, insert=True)
-            lrv = self._lr_vector(lr)
-            for ep in range(epochs):
-                order = rng.permutation(n) if shuffle else np.arange(n)
-                self._online(X, Y, rows, mask, order, lrv)
-                if callback is not None:
-                    callback(ep, self)
-            return self
-        if bs >= n and not shuffle:
-            trainer = FixedSetTrainer(self, X)
-            for ep in range(epochs):
-                trainer.epoch(Y, lr)
-                if callback is not None:
-                    callback(ep, self)
-            return self
-        for ep in range(epochs):
-            order = rng.permutation(n) if shuffle else np.arange(n)
-            for start in range(0, n, bs):
-                idx = order[start : start + bs]
-                FixedSetTrainer(self, X[idx]).epoch(Y[idx], lr)
-            if callback is not None:
-                callback(ep, self)
-        return self
+        ids, mask = self._active(X)
+        samp = np.nonzero(mask)[0]
+        ptr = np.concatenate([[0], np.cumsum(mask.sum(axis=1))])
+        q = np.zeros(mask.shape)
+        q[mask] = self._forward_flat(X, samp, self.memory_.read(ids[mask]), ptr)[0]
+        return ids, q
+
+    def gradients(self, x, y) -> tuple[np.ndarray, np.ndarray]:
+        """(active cell ids, ∂E/∂row) for one sample: E = ½‖y_d − y(x)‖², rows laid out as ``layout_``."""
+        X = self._inputs(x)
+        if X.shape[0] != 1:
+            raise ValueError("gradients() takes a single sample")
+        Y, _ = V.as_targets(np.reshape(y, (1, -1)), 1, self.n_outputs_)
+        samp, cells, ptr = self._active_flat(X)
+        return cells, self._grads_flat(X, Y, samp, self.memory_.read(cells), ptr)[0]
 
     def trainer(self, X) -> FixedSetTrainer:
-        """A :class:`FixedSetTrainer` for the training inputs ``X`` (needs the quantisation)."""
-        self._require_axes()
-        return FixedSetTrainer(self, self._inputs(X))
+        """A :class:`FixedSetTrainer` for the training inputs ``X`` (needs a fitted model)."""
+        return FixedSetTrainer(self, X)
 
-    def __repr__(self) -> str:
-        return (f"HCFCMAC(n_clusters={self.n_clusters}, dims={self.dims}, n_outputs={self.n_outputs}, "
-                f"phi={self.phi}, neighbourhood={self.neighbourhood}, memory={self.memory_kind!r})")
+    # ------------------------------------------------------------------ estimator hooks
+    def _predict(self, X: np.ndarray) -> np.ndarray:
+        samp, cells, ptr = self._active_flat(X)
+        return self._forward_flat(X, samp, self.memory_.read(cells), ptr)[1]
+
+    def _online(self, X: np.ndarray, Y: np.ndarray, order=None, rows=None, mask=None) -> np.ndarray:
+        """Per-sample gradient steps in ``order`` (the kernel on one sample at a time); returns the errors."""
+        if rows is None:
+            ids, mask = self._active(X)
+            rows = self.memory_.rows(ids, insert=True)
+        data = self.memory_.data
+        lrv = self._lr_vector(self.lr)
+        rf = self.lr_rf > 0
+        E = np.zeros_like(Y)
+        for s in range(X.shape[0]) if order is None else order:
+            r = rows[s][mask[s]]
+            ptr = np.array([0, r.size])
+            G, E[s] = self._grads_flat(X[s : s + 1], Y[s : s + 1], np.zeros(r.size, dtype=np.int64), data[r], ptr, rf)
+            data[r] -= lrv * G
+            self._clamp(r)
+        return E
+
+    def _train(self, X: np.ndarray, Y: np.ndarray, callback) -> None:
+        n = X.shape[0]
+        bs = n if self.batch_size is None else int(self.batch_size)
+        rng = self._rng()
+        if bs == 1:
+            ids, mask = self._active(X)
+            rows = self.memory_.rows(ids, insert=True)
+        elif bs >= n and not self.shuffle:
+            trainer = FixedSetTrainer(self, X, checked=True)
+        for ep in range(int(self.epochs)):
+            order = rng.permutation(n) if self.shuffle else np.arange(n)
+            if bs == 1:
+                self._online(X, Y, order, rows, mask)
+            elif bs >= n and not self.shuffle:
+                trainer.epoch(Y, self.lr)
+            else:
+                for start in range(0, n, bs):
+                    idx = order[start : start + bs]
+                    FixedSetTrainer(self, X[idx], checked=True).epoch(Y[idx], self.lr)
+            if callback is not None:
+                callback(ep, self)
 
 
 class FixedSetTrainer:
@@ -630,14 +535,11 @@ class FixedSetTrainer:
     exactly as ``fit`` does.
     """
 
-    def __init__(self, net: HCFCMAC, X: np.ndarray) -> None:
-        from scipy import sparse
-
-        net._require_axes()
+    def __init__(self, net: HCFCMAC, X, checked: bool = False) -> None:
         self.net = net
-        self.X = net._inputs(X)
+        self.X = X if checked else net._inputs(X)
         self.samp, cells, self.ptr = net._active_flat(self.X)
-        self.rows = net.memory.rows(cells, insert=True)
+        self.rows = net.memory_.rows(cells, insert=True)
         self.uniq, inv = np.unique(self.rows, return_inverse=True)
         cnt = np.bincount(inv, minlength=self.uniq.size).astype(float)
         self._average = sparse.csr_matrix((1.0 / cnt[inv], (inv, np.arange(inv.size))),
@@ -645,16 +547,15 @@ class FixedSetTrainer:
 
     def predict(self) -> np.ndarray:
         """Network output on the training inputs, shape (n, k)."""
-        return self.net._forward_flat(self.X, self.samp, self.net.memory.data[self.rows], self.ptr)[1]
+        return self.net._forward_flat(self.X, self.samp, self.net.memory_.data[self.rows], self.ptr)[1]
 
     def epoch(self, y, lr: float) -> np.ndarray:
         """One batch step with targets ``y`` (n,) or (n, k); returns the errors before the step."""
         net = self.net
         lr = V.learning_rate("lr", lr)
-        Y, _ = V.as_targets(y, self.X.shape[0], net.n_outputs)
-        data = net.memory.data
-        G, E = net._grads_flat(self.X, Y, self.samp, data[self.rows], self.ptr)
+        Y, _ = V.as_targets(y, self.X.shape[0], net.n_outputs_)
+        data = net.memory_.data
+        G, E = net._grads_flat(self.X, Y, self.samp, data[self.rows], self.ptr, net.lr_rf > 0)
         data[self.uniq] -= net._lr_vector(lr) * (self._average @ G)
         net._clamp(self.uniq)
         return E
-

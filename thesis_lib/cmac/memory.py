@@ -25,7 +25,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-__all__ = ["CellMemory", "DenseMemory", "HashedMemory", "SparseMemory", "make_memory", "splitmix64"]
+__all__ = ["CellMemory", "DenseMemory", "HashedMemory", "SparseMemory", "make_memory", "resolve_kind", "splitmix64"]
 
 DefaultFn = Callable[[np.ndarray], np.ndarray]
 
@@ -33,6 +33,9 @@ DefaultFn = Callable[[np.ndarray], np.ndarray]
 MAX_DENSE_CELLS = 20_000_000
 #: Virtual tables up to this size track touched cells with a boolean mask (else with a Python set).
 MAX_MASK_CELLS = 20_000_000
+#: ``memory="auto"`` stores the table densely when it holds at most this many numbers (cells × width),
+#: else sparsely (only touched cells). Both give identical results (tested); only the storage differs.
+AUTO_DENSE_NUMBERS = 2**22
 
 
 def splitmix64(ids: np.ndarray, seed: int = 0) -> np.ndarray:
@@ -226,6 +229,16 @@ class SparseMemory(CellMemory):
         new = np.zeros((new_cap, self.width))
         new[: self._size] = self._data[: self._size]
         self._data = new
+
+
+def resolve_kind(kind: str, n_virtual: int, width: int, allowed=("dense", "hashed", "sparse")) -> str:
+    """The storage a model uses: ``kind`` itself, or for ``"auto"`` dense when the table holds at most
+    :data:`AUTO_DENSE_NUMBERS` numbers and sparse otherwise. Raises ValueError for kinds not ``allowed``."""
+    if kind == "auto":
+        return "dense" if int(n_virtual) * int(width) <= AUTO_DENSE_NUMBERS else "sparse"
+    if kind not in allowed:
+        raise ValueError(f"memory must be 'auto' or one of {', '.join(map(repr, allowed))}, got {kind!r}")
+    return kind
 
 
 def make_memory(

@@ -27,14 +27,14 @@ LAYER_LETTERS = {0: ("AB", "ab"), 2: ("CD", "cd"), 1: ("EF", "ef")}
 
 def goodwin_cmac() -> AlbusCMAC:
     """Two inputs, 4 quantisation levels each (Δq = 1 on [0, 4]), N_l = 3 layers: 3 × 2 × 2 = 12 hypercubes."""
-    return AlbusCMAC(1.0, 3, low=0.0, high=4.0, dims=2)
+    return AlbusCMAC(quant_step=1.0, n_layers=3, low=0.0, high=4.0).initialize(n_features=2)
 
 
 def hypercube_name(cmac: AlbusCMAC, cell_id: int) -> str:
     """Name ('Aa', 'Dd', ...) of a virtual cell of :func:`goodwin_cmac`."""
-    layer = int(np.searchsorted(cmac._layer_offset, cell_id, side="right") - 1)
-    local = cell_id - cmac._layer_offset[layer]
-    t1, t2 = divmod(int(local), int(cmac.tiles[layer, 1]))
+    layer = int(np.searchsorted(cmac.layer_offset_, cell_id, side="right") - 1)
+    local = cell_id - cmac.layer_offset_[layer]
+    t1, t2 = divmod(int(local), int(cmac.tiles_[layer, 1]))
     up, low = LAYER_LETTERS[layer]
     return up[t1] + low[t2]
 
@@ -93,15 +93,15 @@ def fig3_3(seeds=None, state=(1, 1)) -> Figure:
 def fig3_4(seeds=None, state=(1, 1)) -> Figure:
     """Input → selected hypercubes (association vector) → weights → summed output, on a trained CMAC."""
     seed = 0 if seeds is None else list(seeds)[0]
-    cmac = goodwin_cmac()
+    cmac = goodwin_cmac().set_params(epochs=50, lr=0.5, batch_size=1)
     rng = np.random.default_rng(seed)
     X = rng.uniform(0, 4, (200, 2))
     y = np.sin(X[:, 0]) + 0.5 * X[:, 1]
-    cmac.fit(X, y, epochs=50, lr=0.5, batch_size=1)
+    cmac.fit(X, y)
     x = np.asarray(state, float).reshape(1, -1)
-    names = [hypercube_name(cmac, i) for i in range(cmac.n_virtual)]
+    names = [hypercube_name(cmac, i) for i in range(cmac.n_virtual_cells_)]
     order = [names.index(h) for h in HYPERCUBES_12]
-    w = cmac.memory.data[order, 0]
+    w = cmac.memory_.read(np.array(order))[:, 0]
     act, vec = selection_vector(cmac, state)
     out = float(cmac.predict(x)[0])
     fig, (ax0, ax1) = plotting.subplots(1, 2, figsize=(10, 3.8), width_ratios=[1, 2.2])
@@ -137,11 +137,11 @@ def fit_once(quant_step: float, n_layers: int, beta: float = 0.5, epochs: int = 
     rng = np.random.default_rng(seed)
     X = rng.uniform(0, 2 * np.pi, n_train)
     y = target(X)
-    m = AlbusCMAC(quant_step, n_layers, 0.0, 2 * np.pi)
-    m.fit(X, y, epochs=epochs, lr=beta, batch_size=1)
+    m = AlbusCMAC(quant_step=quant_step, n_layers=n_layers, low=0.0, high=2 * np.pi, lr=beta, epochs=epochs,
+                  batch_size=1).fit(X, y)
     xt = np.linspace(0, 2 * np.pi, 1000)
     stats = {"train RMSE": rmse(y, m.predict(X)), "test RMSE": rmse(target(xt), m.predict(xt)),
-             "cells allocated": m.n_cells, "cells touched": m.n_touched,
+             "cells allocated": m.n_virtual_cells_, "cells touched": m.n_touched_,
              "generalisation width S_c": float(m.generalization_width[0])}
     return m, X, y, stats
 

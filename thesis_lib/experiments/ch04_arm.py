@@ -143,7 +143,7 @@ def run(kind: str, cells_per_dim: int, seed: int, checkpoints: tuple[int, ...], 
         times[c] = 1e3 * ctrl.train_seconds
         rollouts[c] = ctrl.rollout(s.traj, s.q0, n_periods=1.0)
     label = ("HCFCMAC" if kind == "hcfcmac" else "CMAC") + f" {cells_per_dim}^5"
-    return RunResult(label, kind, cells_per_dim, n_layers, seed, rollouts, log, times, net.n_touched,
+    return RunResult(label, kind, cells_per_dim, n_layers, seed, rollouts, log, times, net.n_touched_,
                      total_cells(net), ctrl)
 
 

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from sklearn.model_selection import validation_curve
 
 from thesis_lib import config, plotting
 from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FuzzyCMAC, cluster_1d, e_square, memory_size, rmse, tae
@@ -76,7 +77,8 @@ def run_table41(seeds: Sequence[int], n_train: int = 100, epochs: int | None = N
             y = f(X)
             Xt = rng.uniform(spec["low"], spec["high"], (n_test, spec["dims"]))
             yt = f(Xt)
-            m = AlbusCMAC(spec["quant_step"], spec["n_layers"], spec["low"], spec["high"], dims=spec["dims"])
+            m = AlbusCMAC(quant_step=spec["quant_step"], n_layers=spec["n_layers"], low=spec["low"],
+                          high=spec["high"], lr=lr, epochs=epochs)
             curve: list[float] = []
             every = max(1, epochs // 50)
 
@@ -85,13 +87,13 @@ def run_table41(seeds: Sequence[int], n_train: int = 100, epochs: int | None = N
                     curve.append((ep + 1, e_square(y, model.predict(X))))
 
             t0 = time.perf_counter()
-            m.fit(X, y, epochs=epochs, lr=lr, callback=cb)
+            m.fit(X, y, callback=cb)
             dt = time.perf_counter() - t0
             rows.append(dict(function=name, seed=seed, E_square_train=100 * e_square(y, m.predict(X)),
                              E_square_test=100 * e_square(yt, m.predict(Xt)),
                              N_c_formula=memory_size(spec["quant_step"], spec["n_layers"], spec["low"],
                                                      spec["high"], spec["dims"]),
-                             n_virtual=m.n_virtual, n_touched=m.n_touched, seconds=dt))
+                             n_virtual=m.n_virtual_cells_, n_touched=m.n_touched_, seconds=dt))
             if keep_models:
                 models[(name, seed)] = (m, X, y, curve)
     df = pd.DataFrame(rows)
@@ -192,7 +194,7 @@ def fig4_3_axes(seed: int = 0, n_cells: int = 10, phi: float = 0.7, n_side: int 
         X = np.random.default_rng(seed).uniform(0, 1, (n_side**2, 2))
     else:
         raise ValueError(f"design must be 'grid' or 'random', got {design!r}")
-    return HCFCMAC(n_cells, 0, 1, dims=2, phi=phi, init_bins=init_bins).fit_quantisation(X, surface_43(X))
+    return HCFCMAC(n_clusters=n_cells, low=0, high=1, phi=phi, init_bins=init_bins).fit_quantisation(X, surface_43(X))
 
 
 def boundaries_near_steep(boundaries: Sequence[np.ndarray], width: float = 0.15) -> int:
@@ -212,7 +214,7 @@ def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_side: int = 41) ->
     for design, label in (("grid", f"(b) clustered, {n_side}×{n_side} grid data"),
                           ("random", f"(c) clustered, {n_side**2} random samples")):
         hc = fig4_3_axes(seed, n_cells, phi, n_side, design)
-        panels.append(((hc.boundaries[0], hc.boundaries[1]), label))
+        panels.append(((hc.boundaries_[0], hc.boundaries_[1]), label))
     for ax, (bnds, title) in zip(axes, panels, strict=True):
         im = ax.pcolormesh(G1, G2, Z, shading="auto", cmap="coolwarm")
         for b in bnds[0]:
@@ -288,11 +290,12 @@ def cmac_for_budget(n_weights: int, prob: Problem, n_layers: int = CMAC_LAYERS) 
     span = prob.high - prob.low
     best, best_gap = None, np.inf
     for levels in range(n_layers, 4000):
-        m = AlbusCMAC(span / levels, n_layers, prob.low, prob.high, dims=prob.dims)
-        gap = abs(m.n_virtual - n_weights)
+        m = AlbusCMAC(quant_step=span / levels, n_layers=n_layers, low=prob.low, high=prob.high,
+                      batch_size=1).initialize(prob.dims)
+        gap = abs(m.n_virtual_cells_ - n_weights)
         if gap < best_gap:
             best, best_gap = m, gap
-        if m.n_virtual > n_weights:
+        if m.n_virtual_cells_ > n_weights:
             break
     return best
 
@@ -302,28 +305,27 @@ def make_model(kind: str, size: int, prob: Problem, lr_rf: float = LR_RF):
     if kind == "CMAC":
         return cmac_for_budget(size, prob)
     if kind == "FCMAC":
-        return FuzzyCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf)
-    if kind == "HCFCMAC":
-        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf, phi=0.5, neighbourhood=0.2)
-    if kind == "HCFCMAC-binned":
-        return HCFCMAC(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf, phi=0.5, neighbourhood=0.2,
-                       init_bins=2 * size)
-    if kind == "HC-uniform":
-        return HCFCMAC.uniform(size, prob.low, prob.high, dims=prob.dims, lr_rf=lr_rf, neighbourhood=0.2)
-    raise ValueError(f"unknown model kind {kind!r}")
+        m = FuzzyCMAC(n_mf=size, low=prob.low, high=prob.high, lr_rf=lr_rf)
+    elif kind == "HCFCMAC":
+        m = HCFCMAC(n_clusters=size, low=prob.low, high=prob.high, lr_rf=lr_rf, phi=0.5, neighbourhood=0.2)
+    elif kind == "HCFCMAC-binned":
+        m = HCFCMAC(n_clusters=size, low=prob.low, high=prob.high, lr_rf=lr_rf, phi=0.5, neighbourhood=0.2,
+                    init_bins=2 * size)
+    elif kind == "HC-uniform":
+        m = HCFCMAC(n_clusters=size, low=prob.low, high=prob.high, lr_rf=lr_rf, neighbourhood=0.2, axes="uniform")
+    else:
+        raise ValueError(f"unknown model kind {kind!r}")
+    return m.set_params(batch_size=1)
 
 
 def n_adjustable(model) -> int:
-    """Adjustable numbers stored by a model (weights, consequents, centres, widths)."""
-    if isinstance(model, AlbusCMAC):
-        return model.n_virtual * model.n_outputs
-    if isinstance(model, FuzzyCMAC):
-        return model.n_parameters
-    return model.n_virtual * model.row_width
+    """Adjustable numbers stored by a model (weights, consequents, centres, widths): ``n_parameters_``."""
+    return model.n_parameters_
 
 
 def n_cells_of(model) -> int:
-    return model.n_virtual if not isinstance(model, FuzzyCMAC) else model.n_cells
+    """Cells of the model's table: ``n_virtual_cells_``."""
+    return model.n_virtual_cells_
 
 
 def data_for(prob: Problem, seed: int):
@@ -352,10 +354,8 @@ def train_curve(kind: str, size: int, prob: Problem, seed: int, iterations: int 
             rec["RMSE_test"] = rmse(yt, pt) if np.all(np.isfinite(pt)) else np.inf
         recs.append(rec)
 
-    with np.errstate(over="ignore", invalid="ignore"):
-        if kind in ("HCFCMAC", "HCFCMAC-binned"):  # "HC-uniform" keeps its uniform axes
-            m.fit_quantisation(X, y)
-        m.fit(X, y, epochs=iterations, lr=lr, batch_size=1, callback=cb)
+    with np.errstate(over="ignore", invalid="ignore"):  # fit clusters the HCFCMAC axes from (X, y) first
+        m.set_params(epochs=iterations, lr=lr).fit(X, y, callback=cb)
     df = pd.DataFrame(recs)
     df["model"], df["seed"], df["size"] = kind, seed, size
     df["cells"], df["adjustable"] = n_cells_of(m), n_adjustable(m)
@@ -378,9 +378,14 @@ def compare_models(key: str, seeds: Sequence[int], iterations: int = 20, models=
 def budget_table(key: str) -> pd.DataFrame:
     prob = PROBLEMS[key]
     rows = []
+    X, y, _, _ = data_for(prob, 0)
     for k, size in BUDGETS[key].items():
         m = make_model(k, size, prob)
-        desc = (f"Δq = {m.quant_step[0]:.4g}, N_l = {m.n_layers}" if k == "CMAC"
+        if isinstance(m, HCFCMAC):
+            m.fit_quantisation(X, y)  # the table size is Π n_clusters whatever the axes
+        elif isinstance(m, FuzzyCMAC):
+            m.initialize(prob.dims)
+        desc = (f"Δq = {m.quant_step_[0]:.4g}, N_l = {m.n_layers}" if k == "CMAC"
                 else f"{size} per dimension" + (f", init_bins = {2 * size}" if k == "HCFCMAC-binned" else ""))
         rows.append(dict(model=k, structure=desc, cells=n_cells_of(m), adjustable_numbers=n_adjustable(m),
                          lr=LR[k], lr_receptive_fields=0.0 if k == "CMAC" else LR_RF))
@@ -509,21 +514,36 @@ def cells_to_target(sweep: pd.DataFrame, target: float, measure: str = "cells") 
     return pd.DataFrame(rows).set_index("model")
 
 
+def _neg_training_rmse(model, X, y) -> float:
+    """Scorer for :func:`lr_sweep`: −RMSE, −inf when the model's output is no longer finite (diverged)."""
+    p = model.predict(X)
+    return -rmse(y, p) if np.all(np.isfinite(p)) else -np.inf
+
+
 def lr_sweep(key: str, seeds: Sequence[int], lrs: Sequence[float], iterations: int = 20,
              models=("CMAC", "FCMAC", "HCFCMAC"), progress: bool = False) -> pd.DataFrame:
-    """Final training RMSE for each learning rate; ``diverged`` when non-finite or above 10× the initial error."""
+    """Final training RMSE for each learning rate; ``diverged`` when non-finite or above 10× the initial error.
+
+    The sweep over ``lr`` is scikit-learn's ``validation_curve`` with one "split" that trains and scores on
+    the whole training set (the thesis's error curves are training errors): ``iterations`` online passes."""
     prob = PROBLEMS[key]
-    jobs = [(k, lr, s) for k in models for lr in lrs for s in seeds]
+    jobs = [(k, s) for k in models for s in seeds]
     if progress:
         from tqdm.auto import tqdm
         jobs = tqdm(jobs, desc="learning-rate sweep")
     recs = []
-    for k, lr, s in jobs:
+    for k, s in jobs:
         X, y, _, _ = data_for(prob, s)
         y0 = rmse(y, np.zeros_like(y))
-        _, df = train_curve(k, BUDGETS[key][k], prob, s, iterations, lr=lr)
-        fin = float(df.RMSE.iloc[-1])
-        recs.append(dict(model=k, lr=lr, seed=s, RMSE=fin, diverged=bool(not np.isfinite(fin) or fin > 10 * y0)))
+        model = make_model(k, BUDGETS[key][k], prob).set_params(epochs=iterations)
+        everything = np.arange(X.shape[0])
+        with np.errstate(over="ignore", invalid="ignore"):
+            train, _ = validation_curve(model, X, y, param_name="lr", param_range=list(lrs),
+                                        cv=[(everything, everything)], scoring=_neg_training_rmse)
+        for lr, score in zip(lrs, train[:, 0], strict=True):
+            fin = float(-score)
+            recs.append(dict(model=k, lr=lr, seed=s, RMSE=fin,
+                             diverged=bool(not np.isfinite(fin) or fin > 10 * y0)))
     return pd.DataFrame(recs)
 
 

@@ -36,7 +36,8 @@ corrects it, and the difference between the initial and the corrected solution t
 Training unit. One *cycle* (= one *iteration* in §4.6.5a, one *training* in §4.6.5b) is one pass over the
 samples of one period of the reference circle. During training the arm is driven by the corrected
 solution, so its joint path is that of the refinement alone; we compute it once
-(:func:`teacher_path`) and replay it every cycle as one vectorised batch (``fit(..., batch_size=None)``).
+(:func:`teacher_path`) and replay it every cycle as one vectorised batch (CMAC: ``fit`` with
+``batch_size=None, epochs=1, warm_start=True``; HCFCMAC: its ``FixedSetTrainer``, the same update).
 This is what makes 3000 cycles affordable.
 """
 
@@ -45,15 +46,15 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from sklearn.exceptions import NotFittedError
+from sklearn.utils.validation import check_is_fitted
+
+from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FixedSetTrainer
 
 from .arm import CircleTrajectory, PlanarArm, pinv_2xn
-
-if TYPE_CHECKING:
-    from thesis_lib.cmac import FixedSetTrainer
 
 __all__ = [
     "Refinement",
@@ -269,10 +270,9 @@ def build_network(
     tiles per dimension (``Δq = D / (cells_per_dim · n_layers)``); ``n_layers = 1`` (default) makes the
     table exactly ``cells_per_dim^5`` cells, the "total cells" of Table 4.3. ``kind="hcfcmac"``:
     ``HCFCMAC`` with ``M̂ = cells_per_dim`` clusters per dimension and neighbourhood constant ``N``.
-    Both use sparse (touched-only) memory and clip inputs that leave the domain.
+    Both use sparse (touched-only) memory and clip inputs that leave the domain. The CMAC's table is
+    built at once (its size is known from the domain); the HCFCMAC's axes come from the training data.
     """
-    from thesis_lib import cmac
-
     if not (isinstance(cells_per_dim, int | np.integer) and cells_per_dim >= 2):
         raise ValueError(f"cells_per_dim must be an int >= 2, got {cells_per_dim!r}")
     low = np.asarray(low, dtype=float)
@@ -282,29 +282,31 @@ def build_network(
             raise ValueError(f"n_layers must be an int >= 1, got {n_layers!r}")
         # a hair more than D/(M·N_l) levels would give an extra level from float noise; shrink slightly
         qstep = (high - low) / (cells_per_dim * n_layers) * (1 + 1e-9)
-        return cmac.AlbusCMAC(qstep, n_layers, low, high, n_outputs=n_outputs, memory="sparse", clip=True, **kwargs)
+        net = AlbusCMAC(quant_step=qstep, n_layers=n_layers, low=low, high=high, memory="sparse", clip=True,
+                        **kwargs)
+        return net.initialize(low.size, n_outputs)
     if kind == "hcfcmac":
-        if not hasattr(cmac, "HCFCMAC"):
-            raise RuntimeError("thesis_lib.cmac.HCFCMAC is not available")
-        return cmac.HCFCMAC(cells_per_dim, low, high, n_outputs=n_outputs, neighbourhood=neighbourhood,
-                            memory="sparse", clip=True, **kwargs)
+        return HCFCMAC(n_clusters=cells_per_dim, low=low, high=high, neighbourhood=neighbourhood,
+                       memory="sparse", clip=True, **kwargs)
     raise ValueError(f"kind must be 'cmac' or 'hcfcmac', got {kind!r}")
 
 
 def total_cells(net) -> int:
-    """Cells of the (virtual) table the network addresses: ``M^5`` for the grids of Table 4.3."""
-    if hasattr(net, "n_virtual"):
-        return int(net.n_virtual)
-    if hasattr(net, "n_total_cells"):
-        return int(net.n_total_cells)
-    if hasattr(net, "centroids"):
-        return int(np.prod([len(c) for c in net.centroids]))
-    raise TypeError(f"cannot determine the table size of {type(net).__name__}")
+    """Cells of the (virtual) table the network addresses, ``n_virtual_cells_``: ``M^5`` for Table 4.3."""
+    return net.n_virtual_cells_
 
 
 def cell_occupancy_rate(net) -> float:
     """COR of §4.6.5c: trained (touched) cells / total cells (a fraction; ×100 for %)."""
-    return net.n_touched / total_cells(net)
+    return net.n_touched_ / net.n_virtual_cells_
+
+
+def _is_fitted(net) -> bool:
+    try:
+        check_is_fitted(net)
+    except NotFittedError:
+        return False
+    return True
 
 
 # ---------------------------------------------------------------------------------------------
@@ -364,8 +366,9 @@ class LearnedIKController:
         self.K = float(feedback_gain)
         self.s = float(probe_step)
         self.n_out = 3 * self.n
-        self.is_hcfcmac = hasattr(network, "fit_quantisation")
+        self.is_hcfcmac = isinstance(network, HCFCMAC)
         self._trainer: FixedSetTrainer | None = None  # HCFCMAC: active sets of the training path
+        self._trainer_Q: NDArray | None = None  # the joint configurations the trainer was built for
         self.train_seconds = 0.0
 
     def _predict(self, Q: NDArray) -> NDArray:
@@ -375,7 +378,7 @@ class LearnedIKController:
     def local_model(self, Q: ArrayLike) -> tuple[NDArray, NDArray]:
         """``G`` (m, n, 2) and ``b`` (m, n) stored in the cells addressed by configurations ``Q`` (m, n)."""
         Q = np.atleast_2d(np.asarray(Q, dtype=float))
-        if hasattr(self.net, "centroids") and self.net.centroids is None:  # HCFCMAC before quantisation
+        if not _is_fitted(self.net):  # HCFCMAC before its quantisation: no local model yet
             return np.zeros((Q.shape[0], self.n, 2)), np.zeros((Q.shape[0], self.n))
         out = np.asarray(self._predict(Q), dtype=float).reshape(Q.shape[0], self.n_out)
         G = out[:, : 2 * self.n].reshape(-1, self.n, 2)
@@ -409,8 +412,7 @@ class LearnedIKController:
         """End-effector error (m) after one step of the network's initial solution from each sample."""
         Q = path.q[:-1]
         dX = path.xd[1:] - self.arm.fk(Q)
-        if self._trainer is not None and self._trainer.X.shape == Q.shape \
-                and np.array_equal(self._trainer.X, self.net._inputs(Q)):
+        if self._trainer is not None and np.array_equal(self._trainer_Q, Q):
             out = self._trainer.predict()
             G = out[:, : 2 * self.n].reshape(-1, self.n, 2)
             dq = np.einsum("mij,mj->mi", G, dX) + out[:, 2 * self.n :]
@@ -443,16 +445,18 @@ class LearnedIKController:
         log = TrainingLog()
         t0 = time.perf_counter()
         if self.is_hcfcmac:
-            if self.net.centroids is None:  # phase 1: quantisation from the training samples
+            if not _is_fitted(self.net):  # phase 1: quantisation from the training samples
                 self.net.fit_quantisation(Q, self.teacher_targets(Q))
             self._trainer = self.net.trainer(Q)
+            self._trainer_Q = np.array(Q, copy=True)
 
             def step(Y: NDArray) -> None:
                 self._trainer.epoch(Y, lr)
         else:
+            self.net.set_params(lr=lr, epochs=1, batch_size=None, warm_start=True)
 
             def step(Y: NDArray) -> None:
-                self.net.fit(Q, Y, epochs=1, lr=lr, batch_size=None)
+                self.net.fit(Q, Y)
 
         elapsed = time.perf_counter() - t0
         Y = None
