@@ -70,7 +70,9 @@ def test_defaults_clone_and_params(est):
 def test_stated_domain_rejects_outside_inputs_and_partial_fit_initialises():
     m = AlbusCMAC(quant_step=0.1, n_layers=3, low=0.0, high=1.0)
     m.partial_fit(np.array([0.5]), np.array([1.0]))  # unfitted: built from the stated domain
-    assert m.n_virtual_cells_ == memory_size(0.1, 3, 0.0, 1.0) or m.n_virtual_cells_ > 0
+    # 10 levels, 3 layers of (9 + l)//3 + 1 = 4 tiles; the thesis's count (eq 4.34) rounds differently
+    assert m.n_virtual_cells_ == 12 and memory_size(0.1, 3, 0.0, 1.0) == 3 + 4 * 2
+    assert m.n_touched_ == 3 and m.n_parameters_ == 12
     with pytest.raises(ValueError, match="outside the domain"):
         m.predict(np.array([1.5]))
     f = FuzzyCMAC(n_mf=4)
@@ -103,3 +105,21 @@ def test_bad_hyper_parameters_raise_in_fit_not_init(cls):
         cls(low=0.0).fit(np.linspace(0, 1, 20), np.zeros(20))
     with pytest.raises(TypeError, match="clip"):
         cls(clip="yes").fit(np.linspace(0, 1, 20), np.zeros(20))
+
+
+@pytest.mark.parametrize("make", [
+    lambda: AlbusCMAC(quant_step=0.05, n_layers=5, low=0, high=1, batch_size=1, lr=0.7),
+    lambda: FuzzyCMAC(n_mf=6, low=0, high=1, lr_rf=0.05, lr=0.4),
+    lambda: HCFCMAC(n_clusters=6, low=0, high=1, lr_rf=0.05, lr=0.4, neighbourhood=0.4),
+])
+def test_one_online_epoch_of_fit_equals_partial_fit(make):
+    """fit(batch_size=1, epochs=1) and partial_fit run the same per-sample kernel in the same order."""
+    rng = np.random.default_rng(5)
+    X = rng.uniform(0, 1, (60, 2))
+    Y = np.c_[np.sin(4 * X[:, 0]), X[:, 1] ** 2]
+    a = make().fit(X, Y)
+    b = make().partial_fit(X, Y)
+    Xt = rng.uniform(0, 1, (40, 2))
+    np.testing.assert_allclose(a.predict(Xt), b.predict(Xt), rtol=0, atol=1e-12)
+    assert a.n_touched_ == b.n_touched_ and b.last_error_.shape == (60, 2)
+    np.testing.assert_allclose(b.last_error_[0], Y[0])  # the untrained model predicts 0
