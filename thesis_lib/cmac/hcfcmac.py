@@ -158,18 +158,20 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
     if M0 < M_hat:
         raise ValueError(f"only {M0} distinct input values (initial clusters) from n_samples = {x.size} but "
                          f"n_clusters={M_hat}; need at least n_clusters distinct training inputs in every dimension")
-    # per-cluster state (the merges are sequential, so plain Python lists): count, sum of the normalised
-    # outputs (a k-tuple), smallest and largest member (normalised positions)
+    # per-cluster state (the merges are sequential, so plain Python lists): count, sum and mean V (eq 4.10)
+    # of the normalised outputs (k-tuples), smallest and largest member and midpoint R (corrected eq 4.11)
+    # in normalised positions
     C = np.bincount(inv, minlength=M0).astype(float).tolist()
-    S = [tuple(r) for r in np.stack([np.bincount(inv, weights=Y[:, c] / yr[c], minlength=M0)
-                                     for c in range(k)], axis=1).tolist()]
+    sums = np.stack([np.bincount(inv, weights=Y[:, c] / yr[c], minlength=M0) for c in range(k)], axis=1)
+    S = [tuple(r) for r in sums.tolist()]
+    Vm = [tuple(v / n for v in r) for r, n in zip(S, C, strict=True)]
     LO, HI = ((g_lo - lo_d) / D).tolist(), ((g_hi - lo_d) / D).tolist()
+    R = [(a + b) / 2 for a, b in zip(LO, HI, strict=True)]
     p1, p2, sqk = phi, 1.0 - phi, math.sqrt(k)
 
     def cost(a: int, b: int) -> float:
-        """Eq 4.12: φ1·ΔV + φ2·ΔR on normalised outputs (V = mean, 4.10) and midpoints (R, corrected 4.11)."""
-        dv = math.sqrt(sum((sa / C[a] - sb / C[b]) ** 2 for sa, sb in zip(S[a], S[b], strict=True))) / sqk
-        return p1 * dv + p2 * abs((LO[a] + HI[a]) / 2 - (LO[b] + HI[b]) / 2)
+        """Eq 4.12: φ1·ΔV + φ2·ΔR, ΔV = ‖V_a − V_b‖/√k on normalised outputs, ΔR = |R_a − R_b|."""
+        return p1 * math.dist(Vm[a], Vm[b]) / sqk + p2 * abs(R[a] - R[b])
 
     nxt = list(range(1, M0)) + [-1]
     prv = [-1] + list(range(M0 - 1))
@@ -184,7 +186,9 @@ def cluster_1d(x, y, n_clusters: int, phi: float = 0.5, low: float | None = None
                 break
         C[a] += C[b]
         S[a] = tuple(u + v for u, v in zip(S[a], S[b], strict=True))
+        Vm[a] = tuple(u / C[a] for u in S[a])
         HI[a] = HI[b]
+        R[a] = (LO[a] + HI[a]) / 2
         ver[a] += 1
         ver[b] = -1
         nxt[a] = nxt[b]
