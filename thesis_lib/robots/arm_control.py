@@ -434,6 +434,8 @@ class LearnedIKController:
         With the Newton refinement the corrected solution no longer depends on the initial one (to
         ~1e-12), so the targets are computed once (``recompute_targets=None`` decides automatically);
         with the printed gradient rule they are recomputed from the network's current output each cycle.
+        A CMAC network is switched to one warm-started batch epoch per cycle (``set_params(lr=lr, epochs=1,
+        batch_size=None, warm_start=True)``); an HCFCMAC is trained through its ``FixedSetTrainer``.
         """
         if not (isinstance(n_cycles, int | np.integer) and n_cycles >= 0):
             raise ValueError(f"n_cycles must be an int >= 0, got {n_cycles!r}")
