@@ -1,0 +1,660 @@
+"""Chapter 6 §6.3.1: swing-foot spline, geometric IK, footstep plan (Table 6.1) and joint profiles (Figs 6.5–6.15).
+
+The notebook ``book/ch06_biped_control.ipynb`` calls these functions. Choices where the thesis is silent are
+fields of :data:`SETTINGS` (printed in the book) and entries of ``data/errata/ch06.yaml``:
+
+* leg lengths: RABBIT's l1 = l2 = 0.4 m (:meth:`BipedParams.rabbit`), the thesis gives none [C16];
+* the stance-leg law θ1(t) and the hip fraction κ (:mod:`thesis_lib.robots.biped.gait`);
+* the step-over task of §6.3.1.3 ("the example described in chapter 5"): the Table 5.1 task of
+  :mod:`thesis_lib.experiments.ch05` (d0 = 2 m, obstacle 0.13 m long and 0.1 m high) with the §6.3.1.3 action
+  sets and an obstacle speed redrawn every step, uniform in [0, 0.4] m/s;
+* the learners: the existing :class:`~thesis_lib.rl.planner.FootstepPlanner` in mode "length_time_height" —
+  one SOFQL over (L_s, T_s) pairs and one FQL for the height, each with β = 0.1 — the §6.3.1 text names two
+  learners (length and time together, height apart), §6.3.1.3 three; we follow §6.3.1.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
+from scipy.interpolate import CubicSpline
+
+from thesis_lib import config, plotting, repro
+from thesis_lib.experiments import Result, Value, register
+from thesis_lib.parallel import map_seeds
+from thesis_lib.rl.planner import FootstepPlanner, rollout
+from thesis_lib.rl.stepover import RandomStepVelocity, StepOverConfig
+from thesis_lib.robots.biped import gait, ik
+from thesis_lib.robots.biped.params import BipedParams
+from thesis_lib.robots.biped.spline import natural_cubic_spline_thesis, swing_knots, swing_spline
+
+
+@dataclass(frozen=True)
+class GaitSettings:
+    """Settings of §6.3.1 (thesis values marked in the book's table; the rest are our choices)."""
+
+    # thesis (§6.3.1.2.2 and §6.3.1.3)
+    example_length: float = 0.49           # m, L_s of Figs 6.7-6.9
+    example_height: float = 0.12           # m, h_max of Figs 6.7-6.9
+    lengths: tuple[float, ...] = (0.15, 0.25, 0.35, 0.45, 0.55)
+    time_range: tuple[float, float] = (0.1, 0.45)
+    heights: tuple[float, ...] = (0.08, 0.1, 0.125, 0.15, 0.175)
+    beta: float = 0.1
+    gamma: float = 0.8
+    v_max: float = 0.4                     # m/s, obstacle speed in [0, v_max]
+    episodes: int = 1000
+    # our choices
+    seeds: int = 10
+    n_time: int = 5                        # duration candidates, evenly spaced in time_range
+    epsilon: float = 0.1
+    n_d: int = 11
+    n_v: int = 6
+    density: float = 0.05
+    d0: float = 2.0                        # m, initial distance (Table 5.1 example)
+    obstacle_length: float = 0.13          # m
+    obstacle_height: float = 0.1           # m
+    test_episodes: int = 30                # greedy test episodes searched for each seed's first success
+    test_seed: int = 60310
+    hip_fraction: float = 0.6              # κ of the stance-leg law
+    samples_per_step: int = 101
+
+
+SETTINGS = config.Scale(quick=GaitSettings(seeds=3, episodes=300), full=GaitSettings())
+S = SETTINGS.current
+IK_SEED = 6102  # random reachable positions for the printed-IK table
+
+
+def legs() -> tuple[float, float]:
+    p = BipedParams.rabbit()
+    return p.l1, p.l2
+
+
+def task(s: GaitSettings | None = None) -> StepOverConfig:
+    s = S if s is None else s
+    return StepOverConfig(mode="length_time_height", d0=s.d0, obstacle_length=s.obstacle_length,
+                          obstacle_height=s.obstacle_height, velocity=RandomStepVelocity(0.0, s.v_max),
+                          length_range=(min(s.lengths), max(s.lengths)), time_range=s.time_range,
+                          height_range=(min(s.heights), max(s.heights)), default_height=min(s.heights))
+
+
+def _seeds(seeds: Sequence[int] | None) -> tuple[int, ...]:
+    return tuple(range(S.seeds) if seeds is None else (int(x) for x in seeds))
+
+
+# ============================================================================ spline (§6.3.1.1)
+
+def spline_check(n: int = 200, seed: int = 0) -> pd.DataFrame:
+    """Max |thesis recurrence − SciPy natural spline| (value, 1st, 2nd derivative) on random knot sets, and
+    what the printed u_1 = 2(h0 − h1) does (symmetric example: division by zero; random knots: error)."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for _ in range(n):
+        m = int(rng.integers(3, 9))
+        x = np.cumsum(rng.uniform(0.05, 1.0, m))
+        y = rng.normal(size=m)
+        xs = np.linspace(x[0], x[-1], 50)
+        ref = CubicSpline(x, y, bc_type="natural")
+        ours = natural_cubic_spline_thesis(x, y)
+        err = max(float(np.max(np.abs(ours(xs, nu) - ref(xs, nu)))) for nu in (0, 1, 2))
+        try:
+            pr = natural_cubic_spline_thesis(x, y, u1="printed")
+            perr = float(np.max(np.abs(pr(xs) - ref(xs))))
+        except ZeroDivisionError:
+            perr = np.inf
+        rows.append({"knots": m, "corrected vs SciPy (max abs)": err, "printed u1 vs SciPy (max abs)": perr})
+    return pd.DataFrame(rows)
+
+
+def symmetric_example_printed() -> str:
+    """What the printed eq 6.84 does on the thesis's own 3-knot swing example."""
+    x, y = swing_knots(-S.example_length / 2, S.example_length / 2, S.example_height)
+    try:
+        natural_cubic_spline_thesis(x, y, u1="printed")
+    except ZeroDivisionError as exc:
+        return f"ZeroDivisionError: {exc}"
+    return "no error"
+
+
+@register("fig6.5", kind="figure", chapter=6, title="Swing-foot trajectory of one step (natural cubic spline)")
+def fig6_5(seeds=None) -> Result:
+    L, h = S.example_length, S.example_height
+    x, y = swing_knots(-L / 2, L / 2, h)
+    xs = np.linspace(x[0], x[-1], 300)
+    sp = swing_spline(x[0], x[-1], h)
+    th = natural_cubic_spline_thesis(x, y)
+    tau = np.linspace(0, 1, 300)
+    fig, ax = plotting.subplots(figsize=(6.4, 3.0))
+    ax.plot(xs, sp(xs), lw=2, label="SciPy CubicSpline (natural)")
+    ax.plot(xs, th(xs), "--", color="k", lw=1, label="eqs 6.82-6.85 (corrected)")
+    ax.plot(xs, h * np.sin(np.pi * tau), ":", color="tab:red", lw=1, label="Ch 5 arc h sin(πτ) (planner)")
+    ax.plot(x, y, "o", color="tab:orange", ms=7, label="lift-off, peak, landing")
+    ax.annotate("", xy=(x[-1], -0.012), xytext=(x[0], -0.012), arrowprops={"arrowstyle": "<->"})
+    ax.text(0, -0.022, f"$L_s = x_{{max}} - x_{{min}}$ = {L} m", ha="center", va="top", fontsize=8)
+    ax.set_xlabel("swing-foot x relative to the stance foot (m)")
+    ax.set_ylabel("swing-foot height y (m)")
+    ax.set_ylim(-0.045, h * 1.35)
+    ax.legend(fontsize=7, loc="upper right")
+    return Result(plotting.stamp(fig), extras={"max_diff": float(np.max(np.abs(sp(xs) - th(xs))))})
+
+
+# ============================================================================ IK (§6.3.1.2)
+
+def example_step(hip_fraction: float | None = None, n: int | None = None) -> gait.StepReference:
+    """The single step of Figs 6.7-6.9: swing foot from −L_s/2 to +L_s/2 around the stance foot."""
+    l1, l2 = legs()
+    L = S.example_length
+    return gait.step_reference(-L / 2, L / 2, S.example_height, 1.0, l1, l2,
+                               hip_fraction=S.hip_fraction if hip_fraction is None else hip_fraction,
+                               n=S.samples_per_step if n is None else n)
+
+
+def thesis_symbols(ref: gait.StepReference) -> dict[str, np.ndarray]:
+    """θ1ᵗʰ (stance leg), θ2ᵗʰ (swing thigh), θ3ᵗʰ (relative knee, eq 6.96) from model angles."""
+    th = ref.theta
+    return {"theta1": th[:, 0], "theta2": th[:, 3], "theta3": ik._wrap(th[:, 4] - th[:, 3])}
+
+
+def random_reachable(n: int, seed: int = IK_SEED, theta1_max: float = 0.4) -> tuple[np.ndarray, np.ndarray]:
+    """Random stance angles and swing-foot targets inside the swing leg's annulus (any direction)."""
+    l1, l2 = legs()
+    rng = np.random.default_rng(seed)
+    t1 = rng.uniform(-theta1_max, theta1_max, n)
+    r = rng.uniform(abs(l1 - l2) + 0.02, l1 + l2 - 1e-3, n)
+    psi = rng.uniform(-np.pi, np.pi, n)
+    p3 = ik.hip_position(t1, l1, l2) + np.stack([r * np.sin(psi), -r * np.cos(psi)], axis=1)
+    return t1, p3
+
+
+def printed_ik_table(t1: np.ndarray | None = None, p3: np.ndarray | None = None) -> pd.DataFrame:
+    """Where the printed formulas fail: per case, does each printed expression close the forward kinematics?
+
+    Columns: case (foot below the hip, i.e. B < 0; foot below the swing knee; swing-thigh angle θ2ᵗʰ and
+    H = P3x − P2x of the same sign), count,
+    and the share of positions where 6.91 ('+' and '−'), the 6.102 θ2ᵗʰ and the full 6.102 pair (single-argument
+    atg) and the 6.102 pair with atan2 give the foot position; the atan2 IK of the library is the reference.
+    """
+    l1, l2 = legs()
+    if t1 is None or p3 is None:
+        t1, p3 = random_reachable(2000)
+    ref = ik.swing_leg_ik(t1, p3, l1, l2)
+    knee = ik.forward_kinematics(ref, l1, l2)["swing_knee"]
+    rows = []
+    for k in range(len(t1)):
+        out = ik.thesis_ik_printed(float(t1[k]), p3[k], l1, l2)
+
+        def closes(a: float, b: float, k: int = k) -> bool:
+            f = ik.forward_kinematics(ik.from_thesis_angles(t1[k], a, b), l1, l2)["swing_foot"]
+            return bool(np.all(np.isfinite(f)) and np.linalg.norm(f - p3[k]) < 1e-8)
+
+        th2 = float(ref[k, 3])
+
+        def same(a: float, th2: float = th2) -> bool:
+            return bool(np.isfinite(a) and abs(ik._wrap(np.array(a - th2))) < 1e-8)
+
+        a, b = out["choice_6102"]
+        H = p3[k, 0] - knee[k, 0]
+        F, G = l2 * np.cos(a), l2 * np.sin(a)
+        b2 = np.arctan2(F, G) - np.arctan2(np.sqrt(max(F * F + G * G - H * H, 0.0)), H)
+        rows.append({"foot below hip": bool(out["B"] < 0), "foot below knee": bool(p3[k, 1] < knee[k, 1]),
+                     "sign θ2 = sign H": bool(np.sign(th2) == np.sign(H)),
+                     "6.91 '−' = θ2": same(out["theta2_691"][0]), "6.91 '+' = θ2": same(out["theta2_691"][1]),
+                     "6.102 θ2 (atg) = θ2": same(a), "6.102 pair (atg) closes FK": closes(a, b),
+                     "6.102 pair (atan2) closes FK": closes(a, b2)})
+    df = pd.DataFrame(rows)
+    keys = ["foot below hip", "foot below knee", "sign θ2 = sign H"]
+    g = df.groupby(keys)
+    table = g.mean()
+    table.insert(0, "positions", g.size())
+    return table.reset_index()
+
+
+def c_zero_check(n: int = 200, seed: int = 94) -> pd.DataFrame:
+    """Eqs 6.93-6.95 (the case C = 0, which needs l2 > l1): random l1 < l2 and a foot at distance
+    √(l2² − l1²) from the hip; does 6.93 (corrected / printed) recover θ1, and does 6.95 give a θ2 that closes FK?"""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for _ in range(n):
+        l1 = rng.uniform(0.2, 0.45)
+        l2 = l1 + rng.uniform(0.05, 0.3)
+        t1 = rng.uniform(-0.5, 0.5)
+        r = np.sqrt(l2 ** 2 - l1 ** 2)
+        psi = rng.uniform(-1.2, 1.2)
+        p3 = ik.hip_position(t1, l1, l2) + r * np.array([np.sin(psi), -np.cos(psi)])
+        A, B, C = ik.abc_coefficients(t1, p3, l1, l2)
+        corr = ik.c_zero_theta1(p3, l1, l2)
+        pr = ik.c_zero_theta1(p3, l1, l2, printed=True)
+        th2 = np.arctan(-B / A)  # eq 6.95
+        ok95 = []
+        for cand in (th2, th2 + np.pi):
+            knee = ik.hip_position(t1, l1, l2) + l1 * np.array([np.sin(cand), -np.cos(cand)])
+            ok95.append(abs(np.linalg.norm(p3 - knee) - l2) < 1e-9)
+        rows.append({"|C|": abs(float(C)),
+                     "6.93 corrected recovers θ1": bool(min(abs(ik._wrap(np.array(c - t1))) for c in corr) < 1e-8),
+                     "6.93 printed recovers θ1": bool(np.nanmin([abs(ik._wrap(np.array(c - t1))) for c in pr]) < 1e-8)
+                     if np.all(np.isfinite(pr)) else False,
+                     "6.95 θ2 closes FK": bool(ok95[0]), "6.95 θ2 + π closes FK": bool(ok95[1])})
+    return pd.DataFrame(rows)
+
+
+def h_zero_check(n: int = 200, seed: int = 100) -> pd.DataFrame:
+    """Eq 6.100: foot straight below the swing knee (H = 0) with θ2 from the asin of 6.100; θ3 = atg(−G/F)."""
+    l1, l2 = legs()
+    rng = np.random.default_rng(seed)
+    rows = []
+    for _ in range(n):
+        t1 = rng.uniform(-0.4, 0.4)
+        th2 = rng.uniform(-0.8, 0.8)
+        knee = ik.hip_position(t1, l1, l2) + l1 * np.array([np.sin(th2), -np.cos(th2)])
+        p3 = knee + np.array([0.0, -l2])
+        th2_100 = np.arcsin((p3[0] - (l1 + l2) * np.sin(t1)) / l1)
+        F, G = l2 * np.cos(th2_100), l2 * np.sin(th2_100)
+        th3 = np.arctan(-G / F)
+        f = ik.forward_kinematics(ik.from_thesis_angles(t1, th2_100, th3), l1, l2)["swing_foot"]
+        rows.append({"θ2 recovered": abs(th2_100 - th2) < 1e-9, "closes FK": bool(np.linalg.norm(f - p3) < 1e-9)})
+    return pd.DataFrame(rows)
+
+
+def _draw_leg_posture(ax, theta: np.ndarray, l1: float, l2: float, color: str = "k", lw: float = 2.0,
+                      alpha: float = 1.0, dots: bool = True, torso: float = 0.25) -> dict[str, np.ndarray]:
+    fk = ik.forward_kinematics(theta, l1, l2)
+    stance = np.array([[0.0, 0.0], fk["stance_knee"], fk["hip"]])
+    swing = np.array([fk["hip"], fk["swing_knee"], fk["swing_foot"]])
+    top = fk["hip"] + torso * np.array([np.sin(theta[2]), np.cos(theta[2])])
+    ax.plot(*stance.T, "-", color="tab:red", lw=lw, alpha=alpha)
+    ax.plot(*swing.T, "-", color="tab:blue", lw=lw, alpha=alpha)
+    ax.plot(*np.array([fk["hip"], top]).T, "-", color="0.4", lw=lw, alpha=alpha)
+    if dots:
+        pts = np.vstack([stance, swing[1:]])
+        ax.plot(*pts.T, "o", color=color, ms=4, alpha=alpha)
+    return fk
+
+
+@register("fig6.6", kind="figure", chapter=6, title="Geometry of the straight stance leg and the swing leg (IK symbols)")
+def fig6_6(seeds=None) -> Result:
+    l1, l2 = legs()
+    ref = example_step()
+    k = int(0.3 * (len(ref.t) - 1))
+    th = ref.theta[k]
+    fig, ax = plotting.subplots(figsize=(5.0, 5.0))
+    fk = _draw_leg_posture(ax, th, l1, l2)
+    P1, P2, P3 = fk["hip"], fk["swing_knee"], fk["swing_foot"]
+    for name, p, off in (("$P_0$", np.zeros(2), (6, -10)), ("$P_1$ (hip)", P1, (6, 4)),
+                         ("$P_2$ (swing knee)", P2, (-70, 0)), ("$P_3$ (swing foot)", P3, (-40, -14))):
+        ax.annotate(name, p, textcoords="offset points", xytext=off, fontsize=8)
+    ax.plot([0, 0], [0, 0.85], ":", color="0.5", lw=1)
+    ax.plot([P1[0], P1[0]], [P1[1], P1[1] - 0.45], ":", color="0.5", lw=1)
+    ax.plot([P2[0], P2[0]], [P2[1], P2[1] - 0.3], ":", color="0.5", lw=1)
+    ax.text(0.02, 0.25, f"θ1 = {np.degrees(th[0]):.1f}°\n(stance leg, straight)", fontsize=8)
+    ax.text(P1[0] + 0.04, P1[1] - 0.22, f"θ2ᵗʰ = θ4 = {np.degrees(th[3]):.1f}°", fontsize=8, color="tab:blue")
+    ax.text(P2[0] - 0.3, P2[1] - 0.2, f"θ3ᵗʰ = θ5 − θ4 = {np.degrees(th[4] - th[3]):.1f}°\n(knee, eq 6.96)",
+            fontsize=8, color="tab:blue")
+    ax.plot(*np.array([P2, [P3[0], P2[1]], P3]).T, "--", color="tab:green", lw=1)
+    ax.text(0.5 * (P2[0] + P3[0]), P2[1] + 0.01, "b", color="tab:green", fontsize=9)
+    ax.text(P3[0] + 0.01, 0.5 * (P2[1] + P3[1]), "a", color="tab:green", fontsize=9)
+    xs = np.linspace(*ref.path.spline.x[[0, -1]], 100)
+    ax.plot(xs, ref.path.spline(xs), ":", color="tab:blue", lw=1, label="swing-foot path")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.5, 0.5)
+    ax.set_ylim(-0.05, 1.1)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend(fontsize=7, loc="upper right")
+    return Result(plotting.stamp(fig))
+
+
+@register("fig6.7", kind="figure", chapter=6, title="Swing-foot coordinates P3x, P3y vs the stance-leg angle θ1")
+def fig6_7(seeds=None) -> Result:
+    ref = example_step()
+    sym = thesis_symbols(ref)
+    fig, axes = plotting.subplots(1, 2, figsize=(9, 3.2))
+    d = np.degrees(sym["theta1"])
+    axes[0].plot(d, ref.foot[:, 0])
+    axes[0].set_ylabel("$P_{3x}$ (m)")
+    axes[1].plot(d, ref.foot[:, 1], color="tab:orange")
+    axes[1].set_ylabel("$P_{3y}$ (m)")
+    for ax in axes:
+        ax.set_xlabel("stance-leg angle θ1 (deg)")
+        ax.axvline(0, color="0.7", lw=0.8)
+    fig.suptitle(f"L_s = {S.example_length} m, h_max = {S.example_height} m, κ = {S.hip_fraction}", fontsize=9)
+    y = ref.foot[:, 1]
+    k = int(np.argmax(y))
+    asym = float(np.max(np.abs(y - y[::-1])))
+    xsym = float(np.max(np.abs(ref.foot[:, 0] + ref.foot[::-1, 0])))
+    val = Value("fig6.7.peak_mid_step", None, verdict=repro.BY_CONSTRUCTION,
+                detail=f"peak {y[k]:.4f} m at x = {ref.foot[k, 0]:+.4f} m, θ1 = {d[k]:+.2f}°; "
+                       f"max |y(x) − y(−x)| = {asym:.1e} m, max |x + x_mirror| = {xsym:.1e} m",
+                reason="the peak knot is placed at mid-step (the thesis's assumption, §6.3.1.2.2) and the natural "
+                       "spline through symmetric knots is symmetric; the foot x and hip x are linear in time and "
+                       "centred on the stance foot by our choice, so the symmetry about the origin is built in")
+    return Result(plotting.stamp(fig), values=[val])
+
+
+def sign_table(fractions: Sequence[float] = (0.51, 0.6, 0.75, 1.0)) -> pd.DataFrame:
+    """Range of θ2ᵗʰ (swing thigh) and θ3ᵗʰ (relative knee) over the example step for several hip fractions κ."""
+    rows = []
+    for kap in fractions:
+        sym = thesis_symbols(example_step(hip_fraction=kap))
+        rows.append({"κ": kap, "θ2 min (deg)": np.degrees(sym["theta2"].min()),
+                     "θ2 max (deg)": np.degrees(sym["theta2"].max()),
+                     "θ3 min (deg)": np.degrees(sym["theta3"].min()), "θ3 max (deg)": np.degrees(sym["theta3"].max()),
+                     "θ2 takes both signs": bool(sym["theta2"].min() < 0 < sym["theta2"].max()),
+                     "θ3 takes both signs": bool(sym["theta3"].min() < 0 < sym["theta3"].max())})
+    return pd.DataFrame(rows)
+
+
+@register("fig6.8", kind="figure", chapter=6, title="Swing hip and knee angles vs the stance-leg angle θ1")
+def fig6_8(seeds=None) -> Result:
+    ref = example_step()
+    sym = thesis_symbols(ref)
+    jt = ref.joints
+    d = np.degrees(sym["theta1"])
+    fig, axes = plotting.subplots(1, 2, figsize=(9, 3.2))
+    axes[0].plot(d, np.degrees(sym["theta2"]), label="θ2ᵗʰ = θ4 (swing thigh from vertical)")
+    axes[0].plot(d, np.degrees(sym["theta3"]), label="θ3ᵗʰ = θ5 − θ4 (eq 6.96)")
+    axes[0].set_ylabel("thesis IK angles (deg)")
+    axes[1].plot(d, np.degrees(jt["swing_hip"]), label="swing hip (flexion +)")
+    axes[1].plot(d, np.degrees(jt["swing_knee"]), label="swing knee (flexion +)")
+    axes[1].set_ylabel("joint angles (deg)")
+    for ax in axes:
+        ax.set_xlabel("stance-leg angle θ1 (deg)")
+        ax.axhline(0, color="0.7", lw=0.8)
+        ax.legend(fontsize=7)
+    tab = sign_table()
+    mine = tab[np.isclose(tab["κ"], S.hip_fraction)]
+    both2 = tab["θ2 takes both signs"]
+    detail = "; ".join(f"κ={r['κ']:g}: θ2 [{r['θ2 min (deg)']:.1f}, {r['θ2 max (deg)']:.1f}]°, θ3 "
+                       f"[{r['θ3 min (deg)']:.1f}, {r['θ3 max (deg)']:.1f}]°" for _, r in tab.iterrows())
+    if both2.all() or (~both2).all():
+        val = Value("fig6.8.angles_both_signs", bool(both2.all()), detail=detail)
+    else:
+        val = Value("fig6.8.angles_both_signs", None, verdict=repro.INCONCLUSIVE, detail=detail,
+                    reason="whether the swing-thigh angle changes sign depends on the unstated stance-leg law "
+                           "(hip fraction κ; sign change for κ near 1/2, not for larger κ); the relative knee angle "
+                           "θ3ᵗʰ keeps one sign (knee never bends backward) for every κ"
+                           + (f"; with our κ = {S.hip_fraction:g} θ2 changes sign: "
+                              f"{bool(mine['θ2 takes both signs'].iloc[0])}" if len(mine) else ""))
+    return Result(plotting.stamp(fig), values=[val], extras={"sign_table": tab})
+
+
+@register("fig6.9", kind="figure", chapter=6, title="Stick figure of the swinging leg over one step")
+def fig6_9(seeds=None) -> Result:
+    l1, l2 = legs()
+    ref = example_step()
+    fig, ax = plotting.subplots(figsize=(7, 4.2))
+    idx = np.linspace(0, len(ref.t) - 1, 9).astype(int)
+    for j, k in enumerate(idx):
+        _draw_leg_posture(ax, ref.theta[k], l1, l2, alpha=0.25 + 0.75 * j / (len(idx) - 1), lw=1.5)
+    ax.plot(*ref.foot.T, "-", color="tab:blue", lw=1, label="swing-foot path (left leg)")
+    ax.plot(*ref.hip.T, "-", color="0.4", lw=1, label="hip path")
+    ax.plot([], [], "-", color="tab:red", label="stance (right) leg")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x relative to the stance foot (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend(fontsize=7, loc="upper right")
+    return Result(plotting.stamp(fig))
+
+
+# ============================================================================ footstep plan (§6.3.1.3)
+
+def _plan_one_seed(seed: int, s: GaitSettings) -> dict[str, Any]:
+    """Train one planner and return the first successful greedy test episode (fixed episode seeds)."""
+    cfg = task(s)
+    actions = np.array([(a, b) for a in s.lengths for b in np.linspace(*s.time_range, s.n_time)])
+    planner = FootstepPlanner(cfg, learner="sofql", n_d=s.n_d, n_v=s.n_v, gamma=s.gamma, beta=s.beta,
+                              epsilon=s.epsilon, density=s.density, actions=actions, seed=seed)
+    log = planner.train(s.episodes)
+    found, tried, n_success = None, 0, 0
+    for e in range(s.test_episodes):
+        steps = rollout(planner, seed=s.test_seed + e)
+        tried += 1
+        if steps[-1]["success"]:
+            n_success += 1
+            if found is None:
+                found = steps
+    keep = ("L", "T", "h", "x_front", "x_rear", "x_obs", "v", "t", "outcome")
+    return {"seed": seed, "steps": None if found is None else [{k: st[k] for k in keep} for st in found],
+            "test_success": n_success / tried, "train_success_last100": float(np.mean(log.success[-100:]))}
+
+
+@lru_cache(maxsize=4)
+def _plans(seeds: tuple[int, ...], s: GaitSettings) -> tuple[dict[str, Any], ...]:
+    return tuple(map_seeds(_plan_one_seed, seeds, s))
+
+
+def plans(seeds: Sequence[int] | None = None) -> tuple[dict[str, Any], ...]:
+    """One learned plan per seed (cached)."""
+    return _plans(_seeds(seeds), S)
+
+
+def plan_table(runs: Sequence[dict[str, Any]], n_cols: int = 5) -> pd.DataFrame:
+    """Long table: seed, column (1…n_cols, column n_cols = the crossing step), L, T, h, steps in plan."""
+    rows = []
+    for r in runs:
+        if r["steps"] is None:
+            continue
+        st = r["steps"][-n_cols:]
+        off = n_cols - len(st)
+        for j, x in enumerate(st):
+            rows.append({"seed": r["seed"], "step": off + j + 1, "L": x["L"], "T": x["T"], "h": x["h"],
+                         "steps in plan": len(r["steps"]), "crossing": j == len(st) - 1})
+    return pd.DataFrame(rows)
+
+
+def height_variant(runs: Sequence[dict[str, Any]]) -> str:
+    """Whether 'raised on the last step only' can fail: heights above the lowest on non-crossing steps."""
+    n_raised = sum(1 for r in runs if r["steps"] for x in r["steps"][:-1] if x["h"] > min(S.heights) + 1e-9)
+    return f"{n_raised} non-crossing steps with a raised height over {sum(1 for r in runs if r['steps'])} plans"
+
+
+@register("tab6.1", kind="table", chapter=6, title="Footstep planning results: length, duration, max height per step")
+def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
+    seeds = _seeds(seeds)
+    runs = plans(seeds) if runs is None else runs
+    long = plan_table(runs)
+    ok_seeds = tuple(int(r["seed"]) for r in runs if r["steps"] is not None)
+    values: list[Value] = []
+    out = {}
+    for col, name, unit in (("L", "length", "m"), ("T", "time", "s"), ("h", "max_height", "m")):
+        g = long.groupby("step")[col]
+        m, sd, n = g.mean(), g.std(ddof=1), g.size()
+        out[f"{name} ({unit}) mean"] = m
+        out[f"{name} ({unit}) s.d."] = sd
+        for k in range(1, 6):
+            rid = f"tab6.1.step{k}.{name}"
+            if k in m.index:
+                sub = long[long["step"] == k]
+                values.append(Value(rid, float(m[k]), spread=float(sd[k]) if n[k] > 1 else 0.0,
+                                    seeds=tuple(int(x) for x in sub["seed"]),
+                                    detail=f"mean ± s.d. over {n[k]} seeds' first successful greedy test episode; "
+                                           f"columns aligned on the crossing step (= step 5)"))
+    cross = long[long["crossing"]]
+    raised = float((cross["h"] > min(S.heights) + 1e-9).mean()) if len(cross) else float("nan")
+    values.append(Value("tab6.1.height_raised_last_step_only", None, verdict=repro.BY_CONSTRUCTION,
+                        seeds=ok_seeds,
+                        detail=f"crossing step raised above {min(S.heights)} m in {100 * raised:.0f} % of "
+                               f"{len(cross)} plans; {height_variant(runs)}",
+                        reason="FootstepPlanner consults the height learner only on the step predicted to cross the "
+                               "obstacle and keeps the lowest height on every other step, so steps 1-4 stay low by "
+                               "construction; only the raised crossing step is learned (share given in the detail)"))
+    table = pd.DataFrame(out).T
+    table.columns = [f"step {c}" for c in table.columns]
+    counts = long.drop_duplicates("seed")["steps in plan"].value_counts().sort_index()
+    extras = {"long": long, "step_counts": counts, "test_success": [r["test_success"] for r in runs],
+              "n_plans": len(ok_seeds), "seeds": seeds}
+    return Result(table, values=values, extras=extras)
+
+
+@register("fig6.10", kind="figure", chapter=6, title="Footstep planning results: learned length, duration, height per step")
+def fig6_10(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
+    seeds = _seeds(seeds)
+    runs = plans(seeds) if runs is None else runs
+    long = plan_table(runs)
+    fig, axes = plotting.subplots(1, 3, figsize=(12, 3.2))
+    rng = np.random.default_rng(0)
+    for ax, (col, lab) in zip(axes, (("L", "step length $L_s$ (m)"), ("T", "step duration $T_s$ (s)"),
+                                     ("h", "max step height $h_{max}$ (m)"))):
+        jit = rng.uniform(-0.12, 0.12, len(long))
+        ax.plot(long["step"] + jit, long[col], "o", ms=4, alpha=0.5, color="tab:blue", label="one seed")
+        g = long.groupby("step")[col]
+        ax.errorbar(g.mean().index, g.mean(), yerr=g.std(ddof=1).fillna(0), fmt="s-", color="k", ms=5,
+                    capsize=3, label="mean ± s.d.")
+        ax.set_xlabel("step (5 = the step that crosses the obstacle)")
+        ax.set_ylabel(lab)
+        ax.set_xticks(range(1, 6))
+    axes[2].axhline(S.obstacle_height, color="tab:red", ls=":", lw=1, label="obstacle height")
+    axes[0].legend(fontsize=7)
+    axes[2].legend(fontsize=7)
+    return Result(plotting.stamp(fig, seeds=list(seeds)))
+
+
+def first_plan(runs: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """The plan of the lowest seed that found a successful episode."""
+    for r in runs:
+        if r["steps"] is not None:
+            return r
+    raise RuntimeError("no seed produced a successful greedy test episode; increase episodes or test_episodes")
+
+
+def plan_to_reference(steps: Sequence[dict[str, Any]], hip_fraction: float | None = None,
+                      n: int | None = None) -> gait.PlanReference:
+    l1, l2 = legs()
+    return gait.plan_reference([(x["L"], x["T"], x["h"]) for x in steps], l1, l2,
+                               hip_fraction=S.hip_fraction if hip_fraction is None else hip_fraction,
+                               n=S.samples_per_step if n is None else n)
+
+
+_JOINT_FIGS = {"fig6.11": ("right_knee", "right knee"), "fig6.12": ("right_hip", "right hip"),
+               "fig6.13": ("left_knee", "left knee"), "fig6.14": ("left_hip", "left hip")}
+
+
+def joint_profile_figure(key: str, label: str, seeds=None, runs=None) -> Figure:
+    runs = plans(_seeds(seeds)) if runs is None else runs
+    r = first_plan(runs)
+    ref = plan_to_reference(r["steps"])
+    lj = ref.leg_joints()
+    fig, ax = plotting.subplots(figsize=(7.5, 3.0))
+    t = ref.t
+    n = len(ref.steps[0].t)
+    leg = key.split("_")[0]
+    for k, sw in enumerate(ref.swing_leg):
+        sl = slice(k * n, (k + 1) * n)
+        ax.plot(t[sl], np.degrees(lj[key][sl]), "-", color="tab:blue" if sw == leg else "tab:red", lw=1.6)
+        ax.axvline(ref.t0[k], color="0.85", lw=0.8)
+    ax.plot([], [], color="tab:blue", label=f"{leg} leg swinging")
+    ax.plot([], [], color="tab:red", label=f"{leg} leg in stance")
+    ax.set_xlabel("time over the planned steps (s)")
+    ax.set_ylabel(f"{label} angle (deg, flexion +)")
+    ax.legend(fontsize=7)
+    ax.set_title(f"seed {r['seed']}: {len(ref.steps)} steps, left leg swings first", fontsize=9)
+    return plotting.stamp(fig, seeds=[r["seed"]])
+
+
+def _make_joint_fig(fid: str):
+    key, label = _JOINT_FIGS[fid]
+
+    def f(seeds=None, runs=None) -> Result:
+        return Result(joint_profile_figure(key, label, seeds, runs))
+
+    f.__name__ = f.__qualname__ = fid.replace(".", "_")
+    return f
+
+
+for _fid, (_key, _label) in _JOINT_FIGS.items():
+    register(_fid, kind="figure", chapter=6, title=f"Joint angle profile of the {_label} over the planned steps")(
+        _make_joint_fig(_fid))
+
+
+def clearance(step: dict[str, Any], ref: gait.StepReference, stance_x: float, s: GaitSettings | None = None) -> float:
+    """Minimum height of the spline swing foot above the obstacle top while the foot is over the moving obstacle
+    (m; +inf if the foot never passes over it). Obstacle near edge from ``x_obs + vT`` (before) to ``x_obs``."""
+    s = S if s is None else s
+    tau = ref.t / ref.t[-1]
+    x0 = step["x_obs"] + step["v"] * step["T"]
+    edge = x0 - step["v"] * step["T"] * tau
+    xw = ref.foot[:, 0] + stance_x
+    over = (xw >= edge) & (xw <= edge + s.obstacle_length)
+    return float(np.min(ref.foot[over, 1] - s.obstacle_height)) if over.any() else float("inf")
+
+
+def trajectory_checks(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """Per seed: smoothness, IK-branch separation and clearance of the crossing step (Fig 6.15 claims)."""
+    rows = []
+    for r in runs:
+        if r["steps"] is None:
+            continue
+        ref = plan_to_reference(r["steps"])
+        jumps, rates, knee_min, disc_min = [], [], [], []
+        l1, l2 = legs()
+        for st in ref.steps:
+            th = st.theta
+            jumps.append(float(np.max(np.abs(np.diff(th, axis=0)))))
+            rates.append(float(np.max(np.abs(st.dtheta))))
+            knee_min.append(float(np.min(st.joints["swing_knee"])))
+            A, B, C = ik.abc_coefficients(th[:, 0], st.foot, l1, l2)
+            disc_min.append(float(np.min(np.sqrt(np.maximum(A ** 2 + B ** 2 - C ** 2, 0)) / np.hypot(A, B))))
+        k = len(ref.steps) - 1
+        rows.append({"seed": r["seed"], "steps": len(ref.steps), "max angle jump per sample (deg)":
+                     np.degrees(max(jumps)), "max |joint rate| (rad/s)": max(rates),
+                     "min swing-knee flexion (deg)": np.degrees(min(knee_min)),
+                     "min branch separation sin α": min(disc_min),
+                     "clearance of crossing step (m)": clearance(r["steps"][k], ref.steps[k], ref.stance_x[k])})
+    return pd.DataFrame(rows)
+
+
+@register("fig6.15", kind="figure", chapter=6, title="Swing-foot trajectories of the planned steps")
+def fig6_15(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
+    seeds = _seeds(seeds)
+    runs = plans(seeds) if runs is None else runs
+    r = first_plan(runs)
+    ref = plan_to_reference(r["steps"])
+    fig, axes = plotting.subplots(2, 1, figsize=(8, 5.2))
+    for k, st in enumerate(ref.steps):
+        w = ref.world_foot(k)
+        c = "tab:blue" if ref.swing_leg[k] == "left" else "tab:red"
+        axes[0].plot(w[:, 0], w[:, 1], color=c, lw=1.6)
+        axes[0].text(w[len(w) // 2, 0], w[len(w) // 2, 1] + 0.01, str(k + 1), ha="center", fontsize=8)
+        axes[1].plot(st.t + ref.t0[k], w[:, 0], color=c)
+        axes[1].plot(st.t + ref.t0[k], w[:, 1] * 5 + 0.0, ":", color=c, lw=1)
+    last = r["steps"][-1]
+    for x0, a in ((last["x_obs"] + last["v"] * last["T"], 0.25), (last["x_obs"], 0.6)):
+        axes[0].add_patch(Rectangle((x0, 0), S.obstacle_length, S.obstacle_height, color="k", alpha=a))
+    axes[0].plot([], [], color="tab:blue", label="left foot")
+    axes[0].plot([], [], color="tab:red", label="right foot")
+    axes[0].add_patch(Rectangle((0, 0), 0, 0, color="k", alpha=0.4, label="obstacle at start/end of last step"))
+    axes[0].set_xlabel("x (m)")
+    axes[0].set_ylabel("foot height (m)")
+    axes[0].legend(fontsize=7, loc="upper left")
+    axes[1].set_xlabel("time (s)")
+    axes[1].set_ylabel("foot x (m), solid; 5 × height, dotted")
+    chk = trajectory_checks(runs)
+    sd = tuple(int(x) for x in chk["seed"])
+    vals = [
+        Value("fig6.15.smooth_trajectory", None, verdict=repro.BY_CONSTRUCTION, seeds=sd,
+              detail=f"max angle change between samples {chk['max angle jump per sample (deg)'].max():.2f}° "
+                     f"({S.samples_per_step} samples/step), max |joint rate| "
+                     f"{chk['max |joint rate| (rad/s)'].max():.1f} rad/s over {len(chk)} plans",
+              reason="the path is a natural cubic spline (C², piecewise-constant third derivative, so bounded jerk) "
+                     "and the hip moves at constant speed; the IK is smooth away from the straight knee, which "
+                     "our κ > 1/2 avoids; rates jump at foot exchanges (instantaneous double support), not "
+                     "addressed by the thesis"),
+        Value("fig6.15.unique_angles", None, verdict=repro.BY_CONSTRUCTION, seeds=sd,
+              detail=f"min knee flexion {chk['min swing-knee flexion (deg)'].min():.1f}°, min branch separation "
+                     f"(sin of the half-angle between the two IK solutions) {chk['min branch separation sin α'].min():.3f}",
+              reason="the IK always has two solutions (knee forward/backward); the knee-forward rule of eq 6.102 "
+                     "picks one, and the branches never meet along the paths (knee never straight), so the chosen "
+                     "branch is unique and continuous by the rule and our κ"),
+        Value("fig6.15.steps_over", bool((chk["clearance of crossing step (m)"] > 0).all()), seeds=sd,
+              detail=f"spline foot clears the moving obstacle (0.1 m high) on the crossing step in "
+                     f"{int((chk['clearance of crossing step (m)'] > 0).sum())}/{len(chk)} plans; min clearance "
+                     f"{chk['clearance of crossing step (m)'].min():+.3f} m (the planner itself checks the Ch 5 sine arc)"),
+    ]
+    return Result(plotting.stamp(fig, seeds=[r["seed"]]), values=vals, extras={"checks": chk})

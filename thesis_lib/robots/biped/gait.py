@@ -1,0 +1,161 @@
+"""Joint references of the single-support phases from a footstep plan (§6.3.1.2–6.3.1.3).
+
+One step: the stance leg is straight (eq 6.86) and the swing foot follows the spline path of
+:mod:`~thesis_lib.robots.biped.spline`; the swing-leg angles come from :func:`~thesis_lib.robots.biped.ik.swing_leg_ik`.
+The thesis does not say how the stance-leg angle θ1 evolves over a step. Our reading (``data/errata/ch06.yaml``,
+"θ1 over a step"): the hip moves forward at constant speed, from ``κ·x_min`` to ``κ·x_max`` relative to the
+stance foot (x_min, x_max = lift-off and landing points of the swing foot), with the hip height given by the
+straight leg, so ``θ1 = asin(x_hip/(l1 + l2))``; the torso is upright (θ3 = 0). κ = ``hip_fraction``:
+
+* κ = 1/2 is the only value for which the hip is continuous from one step to the next, but then the swing
+  knee is fully straight at lift-off and landing, where the IK is singular (infinite knee rate);
+* κ > 1/2 keeps the knee bent at both ends (finite rates and accelerations, usable by a computed-torque
+  controller) at the cost of a backward shift of the hip relative to the new stance foot of ``(2κ − 1)L``
+  at each foot exchange, which the (instantaneous, unmodelled) double support has to absorb. Default 0.6.
+
+Derivatives are analytic: ``θ̇1 = ẋ_h/((l1 + l2) cos θ1)``, ``θ̈1 = tan θ1 θ̇1²`` (ẍ_h = 0), and for the swing leg
+``J(θ4, θ5) [θ̇4, θ̇5] = ṗ3 − ṗ1``, ``J θ̈ = p̈3 − p̈1 − J̇θ̇``.
+
+A plan is a list of ``(L_s, T_s, h_max)`` as produced by the footstep planner. Foot placement follows
+:class:`~thesis_lib.rl.stepover.StepOverEnv`: step k swings the rear foot over the stance foot and lands
+``L_k`` ahead of it, so relative to the stance foot the swing foot goes from ``−L_{k−1}`` to ``+L_k``. The
+environment starts with both feet together (``L_0 = 0``), where a straight stance leg forces a straight swing
+leg; we start instead from a stride of ``L_0 = L_1`` (the robot already walking). The left leg swings first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from thesis_lib.robots.biped import ik
+from thesis_lib.robots.biped.spline import SwingPath
+
+
+def _check_pos(name: str, v: float) -> float:
+    v = float(v)
+    if not (np.isfinite(v) and v > 0):
+        raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class StepReference:
+    """Time series of one single-support phase (model convention, stance foot at the origin)."""
+
+    t: NDArray[np.float64]          # (n,) s, from 0 to T
+    theta: NDArray[np.float64]      # (n, 5) rad
+    dtheta: NDArray[np.float64]     # (n, 5) rad/s
+    ddtheta: NDArray[np.float64]    # (n, 5) rad/s²
+    foot: NDArray[np.float64]       # (n, 2) swing foot, m
+    hip: NDArray[np.float64]        # (n, 2) m
+    path: SwingPath
+
+    @property
+    def joints(self) -> dict[str, NDArray[np.float64]]:
+        return ik.joint_angles(self.theta)
+
+
+def step_reference(x_min: float, x_max: float, h_max: float, T: float, l1: float, l2: float, *,
+                   hip_fraction: float = 0.6, n: int = 101) -> StepReference:
+    """Reference angles, rates and accelerations of one step (see the module docstring)."""
+    T = _check_pos("T (step duration, s)", T)
+    if not (np.isfinite(hip_fraction) and 0.5 <= hip_fraction <= 1.0):
+        raise ValueError(f"hip_fraction κ must lie in [0.5, 1], got {hip_fraction!r}")
+    if not isinstance(n, (int, np.integer)) or n < 3:
+        raise ValueError(f"n (samples per step) must be an int >= 3, got {n!r}")
+    path = SwingPath(float(x_min), float(x_max), float(h_max))
+    leg = l1 + l2
+    xh0, xh1 = hip_fraction * path.x_min, hip_fraction * path.x_max
+    if max(abs(xh0), abs(xh1)) >= leg:
+        raise ValueError(f"hip excursion {max(abs(xh0), abs(xh1)):.3f} m exceeds the leg length {leg:.3f} m")
+    tau = np.linspace(0.0, 1.0, n)
+    t = tau * T
+    xh = xh0 + (xh1 - xh0) * tau
+    vh = (xh1 - xh0) / T
+    th1 = np.arcsin(xh / leg)
+    dth1 = vh / (leg * np.cos(th1))
+    ddth1 = np.tan(th1) * dth1 ** 2
+    hip = ik.hip_position(th1, l1, l2)
+    hip_v = np.stack([np.full_like(xh, vh), -np.tan(th1) * vh], axis=1)
+    hip_a = np.stack([np.zeros_like(xh), -dth1 ** 2 * leg / np.cos(th1)], axis=1)
+    f = path.derivatives(tau, T)
+    foot = np.stack([f["x"], f["y"]], axis=1)
+    theta = ik.swing_leg_ik(th1, foot, l1, l2)
+    J = ik.swing_leg_jacobian(theta[:, 3], theta[:, 4], l1, l2)
+    qd = np.stack([f["vx"], f["vy"]], axis=1) - hip_v
+    w = np.linalg.solve(J, qd[..., None])[..., 0]
+    Jdw = np.stack([-l1 * np.sin(theta[:, 3]) * w[:, 0] ** 2 - l2 * np.sin(theta[:, 4]) * w[:, 1] ** 2,
+                    l1 * np.cos(theta[:, 3]) * w[:, 0] ** 2 + l2 * np.cos(theta[:, 4]) * w[:, 1] ** 2], axis=1)
+    qdd = np.stack([f["ax"], f["ay"]], axis=1) - hip_a
+    wd = np.linalg.solve(J, (qdd - Jdw)[..., None])[..., 0]
+    zero = np.zeros_like(th1)
+    dtheta = np.stack([dth1, dth1, zero, w[:, 0], w[:, 1]], axis=1)
+    ddtheta = np.stack([ddth1, ddth1, zero, wd[:, 0], wd[:, 1]], axis=1)
+    for name, arr in (("theta", theta), ("dtheta", dtheta), ("ddtheta", ddtheta)):
+        if not np.all(np.isfinite(arr)):
+            raise FloatingPointError(f"non-finite {name} in the step reference (singular swing-leg posture?)")
+    return StepReference(t, theta, dtheta, ddtheta, foot, hip, path)
+
+
+@dataclass(frozen=True)
+class PlanReference:
+    """A whole plan: per-step references plus world placement and leg bookkeeping."""
+
+    steps: list[StepReference]
+    plan: NDArray[np.float64]           # (K, 3) L, T, h
+    t0: NDArray[np.float64]             # (K,) start time of each step
+    stance_x: NDArray[np.float64]       # (K,) world x of the stance foot of each step
+    swing_leg: tuple[str, ...]          # "left" / "right" per step
+
+    @property
+    def t(self) -> NDArray[np.float64]:
+        return np.concatenate([s.t + t0 for s, t0 in zip(self.steps, self.t0)])
+
+    def series(self, name: str) -> NDArray[np.float64]:
+        """Concatenated ``theta`` / ``dtheta`` / ``ddtheta`` (model convention, (N, 5))."""
+        return np.concatenate([getattr(s, name) for s in self.steps])
+
+    def world_foot(self, k: int) -> NDArray[np.float64]:
+        return self.steps[k].foot + np.array([self.stance_x[k], 0.0])
+
+    def leg_joints(self) -> dict[str, NDArray[np.float64]]:
+        """Left/right hip and knee (rad, sign convention of :func:`ik.joint_angles`) over the whole plan."""
+        out: dict[str, list[NDArray[np.float64]]] = {f"{s}_{j}": [] for s in ("left", "right") for j in ("hip", "knee")}
+        for s, leg in zip(self.steps, self.swing_leg):
+            jt = s.joints
+            other = "right" if leg == "left" else "left"
+            for j in ("hip", "knee"):
+                out[f"{leg}_{j}"].append(jt[f"swing_{j}"])
+                out[f"{other}_{j}"].append(jt[f"stance_{j}"])
+        return {k: np.concatenate(v) for k, v in out.items()}
+
+
+def plan_reference(plan: Sequence[Sequence[float]], l1: float, l2: float, *, hip_fraction: float = 0.6,
+                   n: int = 101, first: str = "left", L0: float | None = None) -> PlanReference:
+    """Single-support references for a plan ``[(L_s, T_s, h_max), …]`` (see the module docstring).
+
+    ``L0``: distance between the feet before the first step (default ``L_1``, see the module docstring).
+    """
+    P = np.asarray(plan, dtype=float)
+    if P.ndim != 2 or P.shape[1] != 3 or P.shape[0] < 1:
+        raise ValueError(f"plan must be a non-empty list of (L_s, T_s, h_max), got shape {P.shape}")
+    if not np.all(np.isfinite(P)) or np.any(P <= 0):
+        raise ValueError("plan entries L_s, T_s, h_max must be finite and > 0")
+    if first not in ("left", "right"):
+        raise ValueError(f"first must be 'left' or 'right', got {first!r}")
+    prev = float(P[0, 0] if L0 is None else _check_pos("L0", L0))
+    steps, stance = [], []
+    x_front = 0.0
+    for L, T, h in P:
+        steps.append(step_reference(-prev, L, h, T, l1, l2, hip_fraction=hip_fraction, n=n))
+        stance.append(x_front)
+        x_front += L
+        prev = L
+    other = "right" if first == "left" else "left"
+    legs = tuple(first if k % 2 == 0 else other for k in range(len(steps)))
+    t0 = np.concatenate([[0.0], np.cumsum(P[:-1, 1])])
+    return PlanReference(steps, P, t0, np.array(stance), legs)
