@@ -188,6 +188,7 @@ def c_zero_theta1(p3: ArrayLike, l1: float, l2: float, *, printed: bool = False)
         if printed:
             rt = np.sqrt(A1 ** 2 + B1 ** 2 + C1 ** 2)
             return float(np.arctan(rt / C1) - np.arctan(A1 / B1)), float(np.arctan(rt / C1) + np.arctan(A1 / B1))
-        rt = np.sqrt(A1 ** 2 + B1 ** 2 - C1 ** 2)
+        disc = A1 ** 2 + B1 ** 2 - C1 ** 2
+        rt = np.sqrt(max(disc, 0.0)) if disc > -1e-12 * C1 ** 2 else np.nan  # round-off at a double root
     base = np.arctan2(A1, B1)
     return float(base - np.arctan2(rt, C1)), float(base + np.arctan2(rt, C1))
