@@ -24,6 +24,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
+from scipy import stats
 from scipy.interpolate import CubicSpline
 
 from thesis_lib import config, plotting, repro
@@ -280,29 +281,29 @@ def _draw_leg_posture(ax, theta: np.ndarray, l1: float, l2: float, color: str = 
 def fig6_6(seeds=None) -> Result:
     l1, l2 = legs()
     ref = example_step()
-    k = int(0.3 * (len(ref.t) - 1))
+    k = int(0.2 * (len(ref.t) - 1))
     th = ref.theta[k]
-    fig, ax = plotting.subplots(figsize=(5.0, 5.0))
+    fig, ax = plotting.subplots(figsize=(6.0, 5.2))
     fk = _draw_leg_posture(ax, th, l1, l2)
     P1, P2, P3 = fk["hip"], fk["swing_knee"], fk["swing_foot"]
     for name, p, off in (("$P_0$", np.zeros(2), (6, -10)), ("$P_1$ (hip)", P1, (6, 4)),
-                         ("$P_2$ (swing knee)", P2, (-70, 0)), ("$P_3$ (swing foot)", P3, (-40, -14))):
+                         ("$P_2$ (swing knee)", P2, (8, -4)), ("$P_3$ (swing foot)", P3, (-30, -16))):
         ax.annotate(name, p, textcoords="offset points", xytext=off, fontsize=8)
     ax.plot([0, 0], [0, 0.85], ":", color="0.5", lw=1)
     ax.plot([P1[0], P1[0]], [P1[1], P1[1] - 0.45], ":", color="0.5", lw=1)
     ax.plot([P2[0], P2[0]], [P2[1], P2[1] - 0.3], ":", color="0.5", lw=1)
-    ax.text(0.02, 0.25, f"θ1 = {np.degrees(th[0]):.1f}°\n(stance leg, straight)", fontsize=8)
-    ax.text(P1[0] + 0.04, P1[1] - 0.22, f"θ2ᵗʰ = θ4 = {np.degrees(th[3]):.1f}°", fontsize=8, color="tab:blue")
-    ax.text(P2[0] - 0.3, P2[1] - 0.2, f"θ3ᵗʰ = θ5 − θ4 = {np.degrees(th[4] - th[3]):.1f}°\n(knee, eq 6.96)",
+    ax.text(0.22, 0.08, f"θ1 = θ1ᵗʰ = {np.degrees(th[0]):.1f}°\n(straight stance leg)", fontsize=8, color="tab:red")
+    ax.text(0.22, 0.7, f"θ2ᵗʰ = θ4 = {np.degrees(th[3]):.1f}°\n(swing thigh)", fontsize=8, color="tab:blue")
+    ax.text(0.22, 0.3, f"θ3ᵗʰ = θ5 − θ4 = {np.degrees(th[4] - th[3]):.1f}°\n(relative knee, eq 6.96)",
             fontsize=8, color="tab:blue")
     ax.plot(*np.array([P2, [P3[0], P2[1]], P3]).T, "--", color="tab:green", lw=1)
-    ax.text(0.5 * (P2[0] + P3[0]), P2[1] + 0.01, "b", color="tab:green", fontsize=9)
-    ax.text(P3[0] + 0.01, 0.5 * (P2[1] + P3[1]), "a", color="tab:green", fontsize=9)
+    ax.text(0.5 * (P2[0] + P3[0]), P2[1] + 0.015, "b", color="tab:green", fontsize=10, ha="center")
+    ax.text(P3[0] - 0.03, 0.5 * (P2[1] + P3[1]), "a", color="tab:green", fontsize=10, ha="right")
     xs = np.linspace(*ref.path.spline.x[[0, -1]], 100)
     ax.plot(xs, ref.path.spline(xs), ":", color="tab:blue", lw=1, label="swing-foot path")
     ax.axhline(0, color="k", lw=0.8)
     ax.set_aspect("equal")
-    ax.set_xlim(-0.5, 0.5)
+    ax.set_xlim(-0.45, 0.75)
     ax.set_ylim(-0.05, 1.1)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -388,7 +389,7 @@ def fig6_8(seeds=None) -> Result:
 def fig6_9(seeds=None) -> Result:
     l1, l2 = legs()
     ref = example_step()
-    fig, ax = plotting.subplots(figsize=(7, 4.2))
+    fig, ax = plotting.subplots(figsize=(7, 4.4))
     idx = np.linspace(0, len(ref.t) - 1, 9).astype(int)
     for j, k in enumerate(idx):
         _draw_leg_posture(ax, ref.theta[k], l1, l2, alpha=0.25 + 0.75 * j / (len(idx) - 1), lw=1.5)
@@ -397,6 +398,7 @@ def fig6_9(seeds=None) -> Result:
     ax.plot([], [], "-", color="tab:red", label="stance (right) leg")
     ax.axhline(0, color="k", lw=0.8)
     ax.set_aspect("equal")
+    ax.set_xlim(-0.45, 0.8)
     ax.set_xlabel("x relative to the stance foot (m)")
     ax.set_ylabel("y (m)")
     ax.legend(fontsize=7, loc="upper right")
@@ -405,12 +407,23 @@ def fig6_9(seeds=None) -> Result:
 
 # ============================================================================ footstep plan (§6.3.1.3)
 
-def _plan_one_seed(seed: int, s: GaitSettings) -> dict[str, Any]:
+class EveryStepHeightPlanner(FootstepPlanner):
+    """Variant of :class:`FootstepPlanner` whose height learner is consulted on *every* step (not only on the
+    step predicted to cross), so that "height raised on the last step only" is no longer built in: the
+    height learner sees only (L_s, v_o) and must then keep non-crossing steps low by itself."""
+
+    def crossing(self, obs, L, T):  # noqa: D102
+        o = np.atleast_2d(np.asarray(obs, dtype=float))
+        return np.ones(o.shape[0], dtype=bool)
+
+
+def _plan_one_seed(seed: int, s: GaitSettings, every_step_height: bool = False) -> dict[str, Any]:
     """Train one planner and return the first successful greedy test episode (fixed episode seeds)."""
     cfg = task(s)
     actions = np.array([(a, b) for a in s.lengths for b in np.linspace(*s.time_range, s.n_time)])
-    planner = FootstepPlanner(cfg, learner="sofql", n_d=s.n_d, n_v=s.n_v, gamma=s.gamma, beta=s.beta,
-                              epsilon=s.epsilon, density=s.density, actions=actions, seed=seed)
+    cls = EveryStepHeightPlanner if every_step_height else FootstepPlanner
+    planner = cls(cfg, learner="sofql", n_d=s.n_d, n_v=s.n_v, gamma=s.gamma, beta=s.beta,
+                  epsilon=s.epsilon, density=s.density, actions=actions, seed=seed)
     log = planner.train(s.episodes)
     found, tried, n_success = None, 0, 0
     for e in range(s.test_episodes):
@@ -426,13 +439,13 @@ def _plan_one_seed(seed: int, s: GaitSettings) -> dict[str, Any]:
 
 
 @lru_cache(maxsize=4)
-def _plans(seeds: tuple[int, ...], s: GaitSettings) -> tuple[dict[str, Any], ...]:
-    return tuple(map_seeds(_plan_one_seed, seeds, s))
+def _plans(seeds: tuple[int, ...], s: GaitSettings, every_step_height: bool) -> tuple[dict[str, Any], ...]:
+    return tuple(map_seeds(_plan_one_seed, seeds, s, every_step_height))
 
 
-def plans(seeds: Sequence[int] | None = None) -> tuple[dict[str, Any], ...]:
-    """One learned plan per seed (cached)."""
-    return _plans(_seeds(seeds), S)
+def plans(seeds: Sequence[int] | None = None, every_step_height: bool = False) -> tuple[dict[str, Any], ...]:
+    """One learned plan per seed (cached); ``every_step_height`` trains :class:`EveryStepHeightPlanner`."""
+    return _plans(_seeds(seeds), S, bool(every_step_height))
 
 
 def plan_table(runs: Sequence[dict[str, Any]], n_cols: int = 5) -> pd.DataFrame:
@@ -449,14 +462,17 @@ def plan_table(runs: Sequence[dict[str, Any]], n_cols: int = 5) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def height_variant(runs: Sequence[dict[str, Any]]) -> str:
-    """Whether 'raised on the last step only' can fail: heights above the lowest on non-crossing steps."""
-    n_raised = sum(1 for r in runs if r["steps"] for x in r["steps"][:-1] if x["h"] > min(S.heights) + 1e-9)
-    return f"{n_raised} non-crossing steps with a raised height over {sum(1 for r in runs if r['steps'])} plans"
+def last_only_share(runs: Sequence[dict[str, Any]]) -> tuple[int, int]:
+    """(plans whose height is raised on the crossing step and on no other step, plans)."""
+    ok = [r["steps"] for r in runs if r["steps"] is not None]
+    low = min(S.heights) + 1e-9
+    hits = sum(1 for st in ok if st[-1]["h"] > low and all(x["h"] <= low for x in st[:-1]))
+    return hits, len(ok)
 
 
 @register("tab6.1", kind="table", chapter=6, title="Footstep planning results: length, duration, max height per step")
-def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
+def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None,
+           variant_runs: Sequence[dict[str, Any]] | None = None) -> Result:
     seeds = _seeds(seeds)
     runs = plans(seeds) if runs is None else runs
     long = plan_table(runs)
@@ -476,20 +492,32 @@ def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
                                     seeds=tuple(int(x) for x in sub["seed"]),
                                     detail=f"mean ± s.d. over {n[k]} seeds' first successful greedy test episode; "
                                            f"columns aligned on the crossing step (= step 5)"))
-    cross = long[long["crossing"]]
-    raised = float((cross["h"] > min(S.heights) + 1e-9).mean()) if len(cross) else float("nan")
+    hits, n_ok = last_only_share(runs)
+    vruns = plans(seeds, every_step_height=True) if variant_runs is None else variant_runs
+    vhits, vn = last_only_share(vruns)
     values.append(Value("tab6.1.height_raised_last_step_only", None, verdict=repro.BY_CONSTRUCTION,
                         seeds=ok_seeds,
-                        detail=f"crossing step raised above {min(S.heights)} m in {100 * raised:.0f} % of "
-                               f"{len(cross)} plans; {height_variant(runs)}",
+                        detail=f"pattern holds in {hits}/{n_ok} plans of the thesis-structured planner; variant with "
+                               f"the height learner consulted on every step: {vhits}/{vn} plans",
                         reason="FootstepPlanner consults the height learner only on the step predicted to cross the "
                                "obstacle and keeps the lowest height on every other step, so steps 1-4 stay low by "
-                               "construction; only the raised crossing step is learned (share given in the detail)"))
+                               "construction; only the raised crossing step is learned. The every-step variant "
+                               "(detail) shows how often the pattern survives when it is not built in"))
+    for v in list(values):
+        if v.id.startswith("tab6.1.step") and v.spread and v.seeds and len(v.seeds) > 2:
+            col = {"length": "L", "time": "T", "max_height": "h"}[v.id.split(".")[-1]]
+            k = int(v.id.split(".")[2][4:])
+            x = long.loc[long["step"] == k, col].to_numpy()
+            p = stats.ttest_1samp(x, float(repro.reference(v.id).value)).pvalue
+            values[values.index(v)] = Value(v.id, v.value, spread=v.spread, seeds=v.seeds,
+                                            detail=v.detail + f"; one-sample t-test against the printed value: "
+                                                              f"p = {p:.2g}")
     table = pd.DataFrame(out).T
     table.columns = [f"step {c}" for c in table.columns]
     counts = long.drop_duplicates("seed")["steps in plan"].value_counts().sort_index()
     extras = {"long": long, "step_counts": counts, "test_success": [r["test_success"] for r in runs],
-              "n_plans": len(ok_seeds), "seeds": seeds}
+              "n_plans": len(ok_seeds), "seeds": seeds, "last_only": (hits, n_ok), "variant_last_only": (vhits, vn),
+              "variant_long": plan_table(vruns)}
     return Result(table, values=values, extras=extras)
 
 
@@ -622,8 +650,8 @@ def fig6_15(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
         c = "tab:blue" if ref.swing_leg[k] == "left" else "tab:red"
         axes[0].plot(w[:, 0], w[:, 1], color=c, lw=1.6)
         axes[0].text(w[len(w) // 2, 0], w[len(w) // 2, 1] + 0.01, str(k + 1), ha="center", fontsize=8)
-        axes[1].plot(st.t + ref.t0[k], w[:, 0], color=c)
-        axes[1].plot(st.t + ref.t0[k], w[:, 1] * 5 + 0.0, ":", color=c, lw=1)
+        axes[1].plot(st.t + ref.t0[k], w[:, 1], color=c)
+        axes[1].text(ref.t0[k] + 0.5 * st.t[-1], w[:, 1].max() + 0.004, str(k + 1), ha="center", fontsize=8)
     last = r["steps"][-1]
     for x0, a in ((last["x_obs"] + last["v"] * last["T"], 0.25), (last["x_obs"], 0.6)):
         axes[0].add_patch(Rectangle((x0, 0), S.obstacle_length, S.obstacle_height, color="k", alpha=a))
@@ -633,8 +661,10 @@ def fig6_15(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
     axes[0].set_xlabel("x (m)")
     axes[0].set_ylabel("foot height (m)")
     axes[0].legend(fontsize=7, loc="upper left")
-    axes[1].set_xlabel("time (s)")
-    axes[1].set_ylabel("foot x (m), solid; 5 × height, dotted")
+    axes[1].axhline(S.obstacle_height, color="k", ls=":", lw=1, label="obstacle height")
+    axes[1].set_xlabel("time over the planned steps (s)")
+    axes[1].set_ylabel("swing-foot height (m)")
+    axes[1].legend(fontsize=7, loc="upper left")
     chk = trajectory_checks(runs)
     sd = tuple(int(x) for x in chk["seed"])
     vals = [
@@ -658,3 +688,46 @@ def fig6_15(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
                      f"{chk['clearance of crossing step (m)'].min():+.3f} m (the planner itself checks the Ch 5 sine arc)"),
     ]
     return Result(plotting.stamp(fig, seeds=[r["seed"]]), values=vals, extras={"checks": chk})
+
+
+# ============================================================================ explorer (notebook widget)
+
+def explorer_figure(L_s: float, h_max: float, hip_fraction: float | None = None, T: float = 0.4,
+                    axes=None) -> Figure:
+    """Spline path, stick postures and swing hip/knee profile of one symmetric step (for the widget)."""
+    l1, l2 = legs()
+    kap = S.hip_fraction if hip_fraction is None else hip_fraction
+    ref = gait.step_reference(-L_s / 2, L_s / 2, h_max, T, l1, l2, hip_fraction=kap, n=S.samples_per_step)
+    if axes is None:
+        fig, axes = plotting.subplots(1, 2, figsize=(9, 3.4), gridspec_kw={"width_ratios": [1, 1.2]})
+    else:
+        fig = axes[0].figure
+    ax = axes[0]
+    for j, k in enumerate(np.linspace(0, len(ref.t) - 1, 7).astype(int)):
+        _draw_leg_posture(ax, ref.theta[k], l1, l2, alpha=0.25 + 0.75 * j / 6, lw=1.3, dots=False)
+    ax.plot(*ref.foot.T, color="tab:blue", lw=1)
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.45, 0.45)
+    ax.set_ylim(-0.02, 1.1)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(f"L_s = {L_s:.2f} m, h_max = {h_max:.3f} m, κ = {kap:g}", fontsize=8)
+    jt = ref.joints
+    axes[1].plot(ref.t, np.degrees(jt["swing_hip"]), label="swing hip")
+    axes[1].plot(ref.t, np.degrees(jt["swing_knee"]), label="swing knee")
+    axes[1].plot(ref.t, np.degrees(jt["stance_hip"]), "--", label="stance hip")
+    axes[1].set_xlabel(f"time in a {T:g} s step (s)")
+    axes[1].set_ylabel("joint angle (deg, flexion +)")
+    axes[1].legend(fontsize=7)
+    return fig
+
+
+def explorer_grid(cases: Sequence[tuple[float, float]] = ((0.25, 0.08), (0.55, 0.08), (0.25, 0.175), (0.55, 0.175))
+                  ) -> Figure:
+    """Static version of the explorer: one row (posture + profiles) per (L_s, h_max)."""
+    fig, axes = plotting.subplots(len(cases), 2, figsize=(9, 2.9 * len(cases)),
+                                  gridspec_kw={"width_ratios": [1, 1.2]})
+    for row, (L, h) in zip(np.atleast_2d(axes), cases):
+        explorer_figure(L, h, axes=row)
+    return plotting.stamp(fig)
