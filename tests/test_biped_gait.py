@@ -125,6 +125,11 @@ def test_c_zero_case_693_corrected_vs_printed(l1, dl, t1, psi):
     assert min(abs(float(ik._wrap(np.array(c - t1)))) for c in corr) < 1e-6  # sqrt near a double root
     pr = ik.c_zero_theta1(p3, l1, l2, printed=True)
     assert all(abs(float(ik._wrap(np.array(c - t1)))) > 1e-4 for c in pr)
+    A, B, _ = ik.abc_coefficients(t1, p3, l1, l2)
+    th2 = np.arctan(-B / A)                                   # eq 6.95: one of the two solutions (θ2, θ2 + π)
+    for cand in (th2, th2 + np.pi):
+        knee = ik.hip_position(t1, l1, l2) + l1 * np.array([np.sin(cand), -np.cos(cand)])
+        assert np.linalg.norm(p3 - knee) == pytest.approx(l2, abs=1e-9)
 
 
 def test_h_zero_case_6100():

@@ -146,63 +146,186 @@
   checked_in: ch06_biped_model.ipynb
 - where: eq 6.81 vs 6.82
   printed: S_i(x) = a_i x³ + b_i x² + c_i x + d_i
-  problem: 6.82 uses the local form S_i(x) = a_i + b_i(x − x_i) + c_i(x − x_i)² + d_i(x − x_i)³ (a_i = y_i, d_i
-    the cubic coefficient), which contradicts 6.81
-  choice: 'proposed: use the local form implied by 6.82; check against scipy.interpolate.CubicSpline(bc_type=''natural'')
-    (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  problem: 6.82 gives the coefficients of the local form S_i(x) = a_i + b_i(x − x_i) + c_i(x − x_i)² + d_i(x − x_i)³
+    (a_i = y_i, d_i the cubic coefficient), which contradicts the global polynomial of 6.81
+  choice: 'confirmed correction: the local form implied by 6.82 is implemented (spline.natural_cubic_spline_thesis)
+    and equals scipy.interpolate.CubicSpline(bc_type=''natural'') on random knot sets (values and first two derivatives)'
+  checked_in: tests/test_biped_gait.py::test_thesis_spline_equals_scipy_natural; ch06_biped_control.ipynb
 - where: eq 6.82
   printed: b_i = −(h_i/6)[…] − (h_i/3) z_i + (y_{i+1} − y_i)/h_i
   problem: 'the first term has lost its factor: it should be −(h_i/6) z_{i+1}'
-  choice: 'proposed: b_i = −(h_i/6) z_{i+1} − (h_i/3) z_i + (y_{i+1} − y_i)/h_i (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  choice: 'confirmed correction: b_i = −(h_i/6) z_{i+1} − (h_i/3) z_i + (y_{i+1} − y_i)/h_i reproduces SciPy''s natural
+    spline (the printed term without z_{i+1} cannot)'
+  checked_in: tests/test_biped_gait.py::test_thesis_spline_equals_scipy_natural; ch06_biped_control.ipynb
 - where: eq 6.84
-  printed: u_1 = 2(h_0 − h_1)
-  problem: the natural-spline tridiagonal diagonal is 2(h_0 + h_1); here b_i also means the slope (y_{i+1} − y_i)/h_i,
-    clashing with the b_i of 6.82
-  choice: 'proposed: u_1 = 2(h_0 + h_1), v_1 = 6(s_1 − s_0) with s_i the secant slopes (pending: chapter 6 not yet
-    reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  printed: u_1 = 2(h_0 − h_1); v_1 = 6(b_1 − b_0)
+  problem: the natural-spline tridiagonal diagonal is 2(h_0 + h_1); with the printed sign u_1 = 0 for equally spaced
+    knots, so the thesis's own symmetric three-knot swing path divides by zero, and unequal spacings give a wrong
+    curve; in 6.84-6.85 b_i means the secant slope (y_{i+1} − y_i)/h_i, clashing with the b_i of 6.82
+  choice: 'confirmed correction: u_1 = 2(h_0 + h_1), v_1 = 6(s_1 − s_0) with s_i the secant slopes; 6.83 and 6.85 are
+    right as printed. The printed u_1 raises ZeroDivisionError on the symmetric example and deviates on unequal knots'
+  checked_in: tests/test_biped_gait.py::test_printed_u1_divides_by_zero_on_symmetric_example; ch06_biped_control.ipynb
+- where: §6.3.1.1 swing-foot timing (eqs 6.80-6.85)
+  printed: the spline gives the path y(x) through lift-off, peak and landing; the peak is put at mid-step only in
+    §6.3.1.2.2
+  problem: how the foot moves along the path in time (needed for joint rates) is not stated
+  choice: 'our choice: the foot advances at constant horizontal speed, x(τ) = x_min + L_s τ with τ = t/T_s, y = S(x)
+    (spline.SwingPath); the peak knot is at mid-step, so the symmetry of Fig 6.7 holds by construction'
+  checked_in: tests/test_biped_gait.py::test_step_reference_closes_fk_and_derivatives; ch06_biped_control.ipynb
+- where: eqs 6.86-6.102 (IK symbols θ1, θ2, θ3)
+  printed: θ1 = straight stance leg from the vertical, θ2 = swing thigh, θ3 = 'shank of swing leg'
+  problem: these differ from the absolute link angles θ1…θ5 of the dynamics, and 6.96 uses θ3 as the knee angle
+    relative to the thigh (inventory C17)
+  choice: 'mapping (ik.from_thesis_angles): model θ1 = θ2 = θ1ᵗʰ, θ4 = θ2ᵗʰ, θ5 = θ2ᵗʰ + θ3ᵗʰ, torso θ3 = 0; joint
+    angles for the profiles (ik.joint_angles): hip = thigh (from the downward vertical) + torso, knee = thigh − shank,
+    flexion positive'
+  checked_in: tests/test_biped_gait.py::test_joint_angle_signs; ch06_biped_control.ipynb
+- where: eqs 6.86-6.87
+  printed: P1 = (l1 + l2)(sin θ1, cos θ1); P2 = (P1x + l1 sin θ2, P1y − l1 cos θ2)
+  problem: the stance-foot position (P0x, P0y) named in the text does not appear (the foot is taken at the origin);
+    otherwise consistent
+  choice: 'confirmed as printed with the stance foot at the origin; the IK closes the forward kinematics of the model
+    on random reachable targets'
+  checked_in: tests/test_biped_gait.py::test_ik_closes_forward_kinematics_knee_forward
 - where: eq 6.90
   printed: a² + b² = 1
   problem: a and b are the components of the knee-to-foot vector, so the right side must be the squared shank length
     l2²; with l2², eq 6.92 follows exactly
-  choice: 'proposed: a² + b² = l2² (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  choice: 'confirmed correction: a² + b² = l2² holds on every IK solution, and differs from 1 for RABBIT''s l2 = 0.4 m'
+  checked_in: tests/test_biped_gait.py::test_ik_closes_forward_kinematics_knee_forward
+- where: eq 6.92
+  printed: A = 2l1[(l1 + l2)sinθ1 − P3x], B = 2l1[P3y − (l1 + l2)cosθ1], C = (l1 + l2)[2P3x sinθ1 + 2P3y cosθ1 − (l1 +
+    l2)] + (l2² − l1² − P3x² − P3y²)
+  problem: none once 6.90 reads l2² (A sinθ2 + B cosθ2 = C)
+  choice: 'confirmed as printed: A sin θ2 + B cos θ2 = C holds on the IK solutions'
+  checked_in: tests/test_biped_gait.py::test_ik_closes_forward_kinematics_knee_forward
 - where: eq 6.91
   printed: θ2 = atg(√(A² + B² − C²)/C) ∓ atg(A/B)
-  problem: the solutions of A sinθ2 + B cosθ2 = C are θ2 = atg(A/B) ± atg(√(A² + B² − C²)/C); the printed '−' branch
-    is the negative of a true solution, so 6.91 disagrees with the branch table 6.101/6.102
-  choice: 'proposed: solve with atan2 and select the branch of 6.102; verify by forward kinematics (pending: chapter
-    6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  problem: the solutions of A sinθ2 + B cosθ2 = C are θ2 = atan2(A, B) ± atan2(√(A² + B² − C²), C); the printed '∓'
+    sits on the wrong term, so neither printed value is the knee-forward solution (one is the negative of a true
+    solution), and 6.91 disagrees with the branch table 6.101/6.102
+  choice: 'confirmed error: on random reachable targets neither value of the printed 6.91 equals the knee-forward
+    thigh angle; the library solves with atan2 and the knee-forward branch θ2 = atan2(A, B) − atan2(√(A² + B² − C²),
+    C) (ik.swing_leg_ik)'
+  checked_in: tests/test_biped_gait.py::test_printed_formulas_where_they_hold; ch06_biped_control.ipynb
 - where: eq 6.93
   printed: θ1 = atg(√(A1² + B1² + C1²)/C1) ∓ atg(A1/B1)  (case 'C = 0')
-  problem: '''+C1²'' under the root should be ''−C1²'', and why C = 0 yields an equation for θ1 is not explained'
-  choice: 'pending: chapter 6 not yet reproduced'
-  checked_in: ch06_biped_model.ipynb
+  problem: 'C = 0 is the condition A1 sinθ1 + B1 cosθ1 = C1 on the stance angle (A1, B1, C1 of 6.94), so the root must
+    contain −C1²; with ''+C1²'' the formula never returns the stance angle at which C vanishes. For l1 = l2 the case
+    only occurs with the foot at the hip (C = −|P3 − P1|²)'
+  choice: 'confirmed correction: θ1 = atan2(A1, B1) ± atan2(√(A1² + B1² − C1²), C1) (ik.c_zero_theta1) recovers θ1
+    for random legs with l2 > l1 and feet at distance √(l2² − l1²) from the hip; the printed form never does'
+  checked_in: tests/test_biped_gait.py::test_c_zero_case_693_corrected_vs_printed
 - where: eq 6.94
   printed: C1 = 2l1² + 2l1 l2 + P3x² + P3y² (unbalanced parenthesis)
   problem: 'typesetting: unbalanced parenthesis; the derivation of A1, B1, C1 is not shown'
-  choice: 'pending: chapter 6 not yet reproduced'
-  checked_in: ch06_biped_model.ipynb
+  choice: 'confirmed as printed (apart from the parenthesis): expanding C = 0 gives exactly these A1, B1, C1'
+  checked_in: tests/test_biped_gait.py::test_c_zero_case_693_corrected_vs_printed
+- where: eq 6.95
+  printed: θ2 = atg(−B/A)  (case C = 0)
+  problem: with C = 0 the equation A sinθ2 + B cosθ2 = 0 has two solutions, θ2 and θ2 + π; the text does not say
+    which is the knee-forward one
+  choice: 'confirmed: both atg(−B/A) and atg(−B/A) + π put the foot at the shank''s distance from the knee; choose
+    the knee-forward one as in 6.102'
+  checked_in: tests/test_biped_gait.py::test_c_zero_case_693_corrected_vs_printed; ch06_biped_control.ipynb
 - where: eq 6.96
   printed: l2 sin(θ2 + θ3) = b
-  problem: treats θ3 as the knee angle relative to the thigh, whereas the text defines θ3 as the shank angle (inventory
-    C17)
-  choice: 'proposed: state one convention (relative knee angle) and use it in 6.96-6.102 (pending: chapter 6 not
-    yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  problem: treats θ3 as the knee angle relative to the thigh, whereas the text defines θ3 as the shank angle
+    (inventory C17); it also uses only the horizontal component b, so it fixes the shank only up to a reflection
+    (cos(θ2 + θ3) = a/l2 is not used)
+  choice: 'confirmed with θ3 read as the relative knee angle (mapping in the IK-symbols entry); the library takes the
+    shank angle from both components, θ5 = atan2(b, a)'
+  checked_in: tests/test_biped_gait.py::test_ik_closes_forward_kinematics_knee_forward; tests/test_biped_gait.py::test_joint_angle_signs
 - where: eq 6.98
   printed: θ3 = atg(√(F² + G² − H²)/H) ∓ atg(F/G)
-  problem: same branch/sign problem as 6.91; correct form atg(F/G) ± atg(√(F² + G² − H²)/H)
-  choice: 'proposed: atan2 with the 6.102 branch (pending: chapter 6 not yet reproduced)'
-  checked_in: ch06_biped_model.ipynb
+  problem: same sign/branch problem as 6.91 (correct form atg(F/G) ± atg(√(F² + G² − H²)/H)); the one-argument
+    arctangent also loses the quadrant (atg(F/G) = π/2 − θ2 only for θ2 > 0, atg(√…/H) = arccos(H/l2) only for H > 0)
+  choice: 'confirmed error; replaced by θ5 = atan2(b, a) (see 6.96 and 6.102)'
+  checked_in: tests/test_biped_gait.py::test_printed_formulas_where_they_hold; ch06_biped_control.ipynb
+- where: eq 6.100
+  printed: θ3 = atg(−G/F) when H = 0, θ2 = asin((P3x − (l1 + l2) sinθ1)/l1)
+  problem: none (foot straight below the knee; the shank is vertical)
+  choice: 'confirmed as printed: the θ2 of 6.100 puts the knee above the foot and θ3 = atg(−G/F) = −θ2 closes the
+    forward kinematics'
+  checked_in: tests/test_biped_gait.py::test_h_zero_case_6100
 - where: eq 6.101
   printed: numbered only in the prose ('this equation number is 6.101')
   problem: 'gap in the equation numbering: the table of the four (θ2, θ3) sign combinations carries no printed number'
   choice: no change needed
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
+- where: eq 6.102
+  printed: '[θ2, θ3] = [atg(A/B) − atg(√(A² + B² − C²)/C), atg(F/G) − atg(√(F² + G² − H²)/H)] (knee never bends backward)'
+  problem: 'taken literally (one-argument atg) the thigh angle is the knee-forward solution exactly when the foot is
+    below the hip (B < 0; for l1 = l2 also C < 0 and the quadrant errors cancel); the shank part closes the forward
+    kinematics only if in addition the foot is below the knee and θ2 and H = P3x − P2x have the same sign. With
+    atan2 the sign condition disappears, but the ''−'' branch of the shank still assumes the foot is below the knee'
+  choice: 'confirmed for the thigh (knee-forward branch with atan2); rejected for the shank, which the library takes
+    as θ5 = atan2(b, a). Along all swing paths of this book the foot stays below hip and knee'
+  checked_in: tests/test_biped_gait.py::test_printed_formulas_where_they_hold; ch06_biped_control.ipynb
+- where: §6.3.1.2 stance-leg angle θ1 over a step
+  printed: θ1 and the stance foot are 'taken as primary condition'; Figs 6.7-6.8 plot against θ1
+  problem: how θ1 evolves during a step (and so the hip path) is not stated
+  choice: 'our choice: the hip moves at constant speed from κ·x_min to κ·x_max relative to the stance foot, its height
+    set by the straight leg (θ1 = asin(x_hip/(l1 + l2))), torso upright. κ = 1/2 keeps the hip continuous between steps
+    but straightens the swing knee at lift-off and landing, where the knee rate is unbounded; we use κ = 0.6
+    (gait.step_reference), which keeps the knee bent and moves the hip back by (2κ − 1)L at each foot exchange. The sign
+    claim of Fig 6.8 depends on κ and is reported for several values'
+  checked_in: tests/test_biped_gait.py::test_step_reference_closes_fk_and_derivatives; ch06_biped_control.ipynb
+- where: §6.3.1.2.2 example step (Figs 6.7-6.9)
+  printed: L_s = 0.49 m, h_max = 0.12 m; the foot trajectory is symmetric about the origin below the hip
+  problem: leg lengths, the θ1 range and where the stance foot sits relative to the swing path are not given (C16)
+  choice: 'our choice: RABBIT''s l1 = l2 = 0.4 m (BipedParams.rabbit()); swing foot from −L_s/2 to +L_s/2 around the
+    stance foot; the mid-step peak and symmetry then hold by construction (registry fig6.7.peak_mid_step)'
+  checked_in: ch06_biped_control.ipynb
+- where: §6.3.1.3 step-over task (obstacle and initial distance)
+  printed: "'the example that is described in chapter 5'"
+  problem: obstacle length and height and the initial distance are not restated (C10, C12)
+  choice: 'our choice: the Table 5.1 task of ch05 (d0 = 2.0 m, obstacle 0.13 m long, 0.1 m high; experiments.ch06_gait.task)'
+  checked_in: ch06_biped_control.ipynb
+- where: §6.3.1.3 obstacle velocity
+  printed: the obstacle velocity is dynamic and may change between 0 and 0.4 m/s
+  problem: the velocity law (per episode or per step, distribution) is not given
+  choice: 'our choice: redrawn at every step, uniform in [0, 0.4] m/s (RandomStepVelocity(0, 0.4))'
+  checked_in: ch06_biped_control.ipynb
+- where: §6.3.1 / §6.3.1.3 learners and action sets
+  printed: §6.3.1 names two fuzzy Q-learners (length and time together, height apart), §6.3.1.3 says length, time and
+    height are learned 'individually'; durations within (0.1, 0.45) s
+  problem: the number of learners and the candidate durations are not fixed; Table 6.1 step 2 has T = 0.459 s, outside
+    the stated range (C9)
+  choice: 'our choice (following §6.3.1): FootstepPlanner mode length_time_height — one SOFQL over the 5 × 5 (L_s, T_s)
+    pairs, with five durations evenly spaced in [0.1, 0.45] s, and one FQL for the five heights, consulted on the
+    step predicted to cross (which makes ''height raised on the last step only'' hold by construction; an every-step
+    variant is evaluated beside it)'
+  checked_in: ch06_biped_control.ipynb
+- where: §6.3.1.3 fuzzy partitions and exploration
+  printed: β = 0.1, γ = 0.8, 1000 training episodes
+  problem: MF counts, exploration probability and the SOFQL database density are not restated (C7)
+  choice: 'our choice: the Chapter 5 values — 11 MFs for d_o, 6 for v_o, ε = 0.1, density 0.05 (ch06_gait.SETTINGS)'
+  checked_in: ch06_biped_control.ipynb
+- where: Table 6.1 protocol
+  printed: one five-step plan
+  problem: the plan is one learning run; the number of steps of a successful plan varies with the run and the speed
+    sequence
+  choice: 'our choice: per seed (10 in full mode), the first successful greedy episode among fixed test episodes;
+    plans aligned on the crossing step (column 5); mean ± s.d. per cell with a one-sample t-test against the
+    printed value'
+  checked_in: ch06_biped_control.ipynb
+- where: §6.3.1.3 plan to joint profiles (Figs 6.11-6.15)
+  printed: left leg swings first; profiles against time
+  problem: foot placement, the initial stance and the torso are not given
+  choice: 'our choice: step k lands L_k ahead of the stance foot and lifts the rear foot (as StepOverEnv), so the swing
+    foot travels from −L_{k−1} to +L_k; the robot is assumed already walking with L_0 = L_1 (feet side by side would
+    force a straight swing leg); torso upright; instantaneous double support (angles jump at foot exchanges)
+    (gait.plan_reference)'
+  checked_in: tests/test_biped_gait.py::test_plan_reference_legs_and_placement; ch06_biped_control.ipynb
+- where: Fig 6.15 claims (smooth trajectory, unique angles, steps over)
+  printed: the swinging trajectory is smooth, hip and knee angles are unique and the robot steps over the obstacle
+  problem: no criterion is given
+  choice: 'our criteria: smooth = C² spline path with bounded jerk and small sample-to-sample angle changes (by
+    construction); unique = the knee-forward branch never meets the other branch (minimum knee flexion and branch
+    separation, by construction of the rule and κ); steps over = the spline foot of the crossing step stays above the
+    moving obstacle while over it (measured; the planner itself checked the Ch 5 sine arc)'
+  checked_in: ch06_biped_control.ipynb
 - where: Fig 6.4 / eq 6.49
   printed: M = [M_L1, M_R1, M_φ, M_R2, M_L2] vs q = [γ_L, β_L, φ, β_R, γ_R]
   problem: the left/right order of the torque vector does not match the order of the coordinates

@@ -179,8 +179,9 @@
   source: Table 6.1, §6.3.1.3
   kind: qualitative
   tolerance: null
-  note: Same pattern as Table 5.1; test over seeds (fraction of runs showing it).
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: Same pattern as Table 5.1. In FootstepPlanner the height learner is consulted only on the step predicted
+    to cross, so steps 1-4 keep the lowest height by construction; ch06_gait.tab6_1 records 'holds by construction'
+    and gives, in the detail, the share of plans of an every-step-height variant in which the pattern survives.
 - id: tab6.3.do_very_small.vo_small
   value: Gait3
   unit: ''
@@ -398,10 +399,9 @@
   source: Fig 6.7, §6.3.1.2.2
   kind: qualitative
   tolerance: null
-  note: The mid-step peak is an assumption of the thesis; the check is that the natural cubic spline through the
-    three points (eqs 6.81-6.85, corrected) is symmetric. Leg lengths l1, l2 are not given [C16]; any reachable
-    choice works.
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: The mid-step peak is an assumption of the thesis and the natural spline through symmetric knots is symmetric,
+    so the claim holds by construction (recorded as such by ch06_gait.fig6_7, with the measured asymmetry). Leg
+    lengths l1, l2 are not given [C16]; RABBIT's 0.4 m are used.
 - id: fig6.8.angles_both_signs
   value: the swing hip and knee angles from the inverse kinematics take both negative and positive values over the
     step, because the origin is set below the hip
@@ -409,17 +409,16 @@
   source: Fig 6.8, §6.3.1.2.2
   kind: qualitative
   tolerance: null
-  note: Depends on l1, l2 only through scale (not given [C16]); state the choice.
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: Depends on l1, l2 only through scale (not given [C16]) but also on the unstated stance-leg law; ch06_gait.fig6_8
+    evaluates several hip fractions κ and records 'inconclusive' when the outcome depends on that choice.
 - id: fig6.15.smooth_trajectory
   value: the swing-foot trajectories of the five planned steps (Table 6.1) are smooth
   unit: ''
   source: Fig 6.15, §6.3.1.3
   kind: qualitative
   tolerance: null
-  note: 'Suggested test: continuous first and second derivatives of the spline and no jumps in the IK angles between
-    samples.'
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'Criterion (ch06_gait.fig6_15): C² spline path with bounded jerk and small angle changes between samples;
+    holds by construction of the spline and the hip law.'
 - id: fig6.15.unique_angles
   value: along every planned swing trajectory the IK gives a single admissible (hip, knee) solution, the branch
     of eq 6.102 with the knee never bending backward
@@ -427,17 +426,18 @@
   source: Fig 6.15, §6.3.1.3, eq 6.102
   kind: qualitative
   tolerance: null
-  note: 'The thesis wording (''no uniqueness value'') is read as: the chosen branch is unique and continuous. Check
-    with atan2 (errata eq 6.91/6.98).'
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'The thesis wording (''no uniqueness value'') is read as: the chosen branch is unique and continuous. Measured
+    as minimum knee flexion and IK-branch separation along the paths (ch06_gait.fig6_15); holds by construction of
+    the knee-forward rule (errata eqs 6.91/6.98/6.102).'
 - id: fig6.15.steps_over
   value: following the Table 6.1 plan the swing foot clears the dynamic obstacle
   unit: ''
   source: Fig 6.15, §6.3.1.3
   kind: qualitative
   tolerance: null
-  note: Obstacle size/height of this example are not restated (presumably the Ch5 example) [C12].
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: Obstacle size/height of this example are not restated (presumably the Ch5 example) [C12]. Criterion
+    (ch06_gait.fig6_15) - the spline swing foot of the crossing step stays above the moving obstacle while over it,
+    for every seed's plan.
 - id: fig6.16.hcfcmac_fits_ik
   value: two HCFCMACs with input (P3x, P3y) approximate the inverse-kinematics hip and knee angle profiles of one
     swing step well
