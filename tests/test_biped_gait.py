@@ -99,6 +99,10 @@ def test_printed_formulas_where_they_hold(case):
     a, b = out["choice_6102"]
     if out["B"] < 0:
         assert abs(wrap(a - th[3])) < 1e-9
+        A, B, C = out["A"], out["B"], out["C"]
+        backward = np.arctan2(A, B) + np.arctan2(np.sqrt(max(A * A + B * B - C * C, 0.0)), C)
+        assert abs(wrap(out["theta2_691"][1] - backward)) < 1e-8      # 6.91 '+': the knee-backward solution
+        assert abs(wrap(out["theta2_691"][0] + th[3])) < 1e-8         # 6.91 '−': minus the knee-forward one
     knee = ik.forward_kinematics(th, L1, L2)["swing_knee"]
     H = p3[0] - knee[0]
     f = ik.forward_kinematics(ik.from_thesis_angles(t1, a, b), L1, L2)["swing_foot"]

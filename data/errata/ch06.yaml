@@ -202,10 +202,10 @@
 - where: eq 6.91
   printed: θ2 = atg(√(A² + B² − C²)/C) ∓ atg(A/B)
   problem: the solutions of A sinθ2 + B cosθ2 = C are θ2 = atan2(A, B) ± atan2(√(A² + B² − C²), C); the printed '∓'
-    sits on the wrong term, so neither printed value is the knee-forward solution (one is the negative of a true
-    solution), and 6.91 disagrees with the branch table 6.101/6.102
+    sits on the wrong term, so 6.91 disagrees with the branch table 6.101/6.102
   choice: 'confirmed error: on random reachable targets neither value of the printed 6.91 equals the knee-forward
-    thigh angle; the library solves with atan2 and the knee-forward branch θ2 = atan2(A, B) − atan2(√(A² + B² − C²),
+    thigh angle; for a foot below the hip its ''+'' value is the knee-backward solution and its ''−'' value the
+    negative of the knee-forward one. The library solves with atan2 and the knee-forward branch θ2 = atan2(A, B) − atan2(√(A² + B² − C²),
     C) (ik.swing_leg_ik)'
   checked_in: tests/test_biped_gait.py::test_printed_formulas_where_they_hold; ch06_biped_control.ipynb
 - where: eq 6.93

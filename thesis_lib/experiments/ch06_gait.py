@@ -514,6 +514,7 @@ def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None,
                                                               f"p = {p:.2g}")
     table = pd.DataFrame(out).T
     table.columns = [f"step {c}" for c in table.columns]
+    table = table.rename_axis("quantity").reset_index()
     counts = long.drop_duplicates("seed")["steps in plan"].value_counts().sort_index()
     extras = {"long": long, "step_counts": counts, "test_success": [r["test_success"] for r in runs],
               "n_plans": len(ok_seeds), "seeds": seeds, "last_only": (hits, n_ok), "variant_last_only": (vhits, vn),
@@ -685,7 +686,7 @@ def fig6_15(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
         Value("fig6.15.steps_over", bool((chk["clearance of crossing step (m)"] > 0).all()), seeds=sd,
               detail=f"spline foot clears the moving obstacle (0.1 m high) on the crossing step in "
                      f"{int((chk['clearance of crossing step (m)'] > 0).sum())}/{len(chk)} plans; min clearance "
-                     f"{chk['clearance of crossing step (m)'].min():+.3f} m (the planner itself checks the Ch 5 sine arc)"),
+                     f"{chk['clearance of crossing step (m)'].min():+.4f} m (the planner itself checks the Ch 5 sine arc)"),
     ]
     return Result(plotting.stamp(fig, seeds=[r["seed"]]), values=vals, extras={"checks": chk})
 
