@@ -130,7 +130,8 @@ def test_c_zero_case_693_corrected_vs_printed(l1, dl, t1, psi):
     pr = ik.c_zero_theta1(p3, l1, l2, printed=True)
     assert all(abs(float(ik._wrap(np.array(c - t1)))) > 1e-4 for c in pr)
     A, B, _ = ik.abc_coefficients(t1, p3, l1, l2)
-    th2 = np.arctan(-B / A)                                   # eq 6.95: one of the two solutions (θ2, θ2 + π)
+    with np.errstate(divide="ignore"):                        # A = 0: atg(±inf) = ±π/2, the limit
+        th2 = np.arctan(-B / A)                               # eq 6.95: one of the two solutions (θ2, θ2 + π)
     for cand in (th2, th2 + np.pi):
         knee = ik.hip_position(t1, l1, l2) + l1 * np.array([np.sin(cand), -np.cos(cand)])
         assert np.linalg.norm(p3 - knee) == pytest.approx(l2, abs=1e-9)
@@ -172,6 +173,9 @@ def test_step_reference_closes_fk_and_derivatives(Lp, L, h, T, kappa):
     assert np.abs(d - ref.dtheta)[2:-2].max() < 5e-3 * scale_v
     assert np.abs(dd - ref.ddtheta)[2:-2].max() < 2e-2 * scale_a
     assert np.all(ref.joints["swing_knee"] > 0)
+    th, dth, ddth = ref.at(ref.t[[0, 7, -1]])
+    assert np.allclose(th, ref.theta[[0, 7, -1]]) and np.allclose(dth, ref.dtheta[[0, 7, -1]])
+    assert np.allclose(ddth, ref.ddtheta[[0, 7, -1]])
 
 
 def test_step_reference_validation():
@@ -181,6 +185,8 @@ def test_step_reference_validation():
         step_reference(-0.2, 0.2, 0.1, 0.0, L1, L2)
     with pytest.raises(ValueError, match="plan"):
         plan_reference([(0.3, 0.2)], L1, L2)
+    with pytest.raises(ValueError, match=r"t must lie in \[0, T\]"):
+        step_reference(-0.2, 0.2, 0.1, 0.3, L1, L2).at(0.5)
 
 
 def test_plan_reference_legs_and_placement():
@@ -197,6 +203,10 @@ def test_plan_reference_legs_and_placement():
     assert np.all(lj["left_knee"][n:2 * n] == 0)              # left leg is the straight stance leg in step 2
     assert np.all(lj["right_knee"][n:2 * n] > 0)
     assert ref.series("theta").shape == (3 * n, 5)
+    for k, step in enumerate(ref.steps):                    # the IK closes the FK along the whole plan
+        fk = ik.forward_kinematics(step.theta, L1, L2)
+        assert np.allclose(fk["swing_foot"] + [ref.stance_x[k], 0.0], ref.world_foot(k), atol=1e-12)
+        assert np.allclose(fk["swing_foot"], step.foot, atol=1e-9)
 
 
 # ---------------------------------------------------------------------------- experiments

@@ -44,7 +44,10 @@ def _check_pos(name: str, v: float) -> float:
 
 @dataclass(frozen=True)
 class StepReference:
-    """Time series of one single-support phase (model convention, stance foot at the origin)."""
+    """Time series of one single-support phase (model convention, stance foot at the origin).
+
+    :meth:`at` evaluates the same reference exactly at arbitrary times (e.g. inside an ODE right-hand side).
+    """
 
     t: NDArray[np.float64]          # (n,) s, from 0 to T
     theta: NDArray[np.float64]      # (n, 5) rad
@@ -53,27 +56,28 @@ class StepReference:
     foot: NDArray[np.float64]       # (n, 2) swing foot, m
     hip: NDArray[np.float64]        # (n, 2) m
     path: SwingPath
+    T: float = 1.0
+    l1: float = 0.4
+    l2: float = 0.4
+    hip_fraction: float = 0.6
 
     @property
     def joints(self) -> dict[str, NDArray[np.float64]]:
         return ik.joint_angles(self.theta)
 
+    def at(self, t) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """``(θ, θ̇, θ̈)`` at time(s) ``t`` ∈ [0, T] (shape ``(..., 5)`` each)."""
+        t = np.asarray(t, dtype=float)
+        if np.any(~np.isfinite(t)) or np.any(t < -1e-12) or np.any(t > self.T + 1e-12):
+            raise ValueError(f"t must lie in [0, T] = [0, {self.T:g}] s")
+        out = _evaluate(np.clip(np.ravel(t) / self.T, 0.0, 1.0), self.path, self.T, self.l1, self.l2,
+                        self.hip_fraction)
+        return tuple(a.reshape(t.shape + (5,)) for a in out[:3])  # type: ignore[return-value]
 
-def step_reference(x_min: float, x_max: float, h_max: float, T: float, l1: float, l2: float, *,
-                   hip_fraction: float = 0.6, n: int = 101) -> StepReference:
-    """Reference angles, rates and accelerations of one step (see the module docstring)."""
-    T = _check_pos("T (step duration, s)", T)
-    if not (np.isfinite(hip_fraction) and 0.5 <= hip_fraction <= 1.0):
-        raise ValueError(f"hip_fraction κ must lie in [0.5, 1], got {hip_fraction!r}")
-    if not isinstance(n, (int, np.integer)) or n < 3:
-        raise ValueError(f"n (samples per step) must be an int >= 3, got {n!r}")
-    path = SwingPath(float(x_min), float(x_max), float(h_max))
+
+def _evaluate(tau: NDArray[np.float64], path: SwingPath, T: float, l1: float, l2: float, hip_fraction: float):
     leg = l1 + l2
     xh0, xh1 = hip_fraction * path.x_min, hip_fraction * path.x_max
-    if max(abs(xh0), abs(xh1)) >= leg:
-        raise ValueError(f"hip excursion {max(abs(xh0), abs(xh1)):.3f} m exceeds the leg length {leg:.3f} m")
-    tau = np.linspace(0.0, 1.0, n)
-    t = tau * T
     xh = xh0 + (xh1 - xh0) * tau
     vh = (xh1 - xh0) / T
     th1 = np.arcsin(xh / leg)
@@ -98,7 +102,26 @@ def step_reference(x_min: float, x_max: float, h_max: float, T: float, l1: float
     for name, arr in (("theta", theta), ("dtheta", dtheta), ("ddtheta", ddtheta)):
         if not np.all(np.isfinite(arr)):
             raise FloatingPointError(f"non-finite {name} in the step reference (singular swing-leg posture?)")
-    return StepReference(t, theta, dtheta, ddtheta, foot, hip, path)
+    return theta, dtheta, ddtheta, foot, hip
+
+
+def step_reference(x_min: float, x_max: float, h_max: float, T: float, l1: float, l2: float, *,
+                   hip_fraction: float = 0.6, n: int = 101) -> StepReference:
+    """Reference angles, rates and accelerations of one step (see the module docstring)."""
+    T = _check_pos("T (step duration, s)", T)
+    if not (np.isfinite(hip_fraction) and 0.5 <= hip_fraction <= 1.0):
+        raise ValueError(f"hip_fraction κ must lie in [0.5, 1], got {hip_fraction!r}")
+    if not isinstance(n, (int, np.integer)) or n < 3:
+        raise ValueError(f"n (samples per step) must be an int >= 3, got {n!r}")
+    path = SwingPath(float(x_min), float(x_max), float(h_max))
+    leg = l1 + l2
+    if hip_fraction * max(abs(path.x_min), abs(path.x_max)) >= leg:
+        raise ValueError(f"hip excursion {hip_fraction * max(abs(path.x_min), abs(path.x_max)):.3f} m exceeds the "
+                         f"leg length {leg:.3f} m")
+    tau = np.linspace(0.0, 1.0, n)
+    theta, dtheta, ddtheta, foot, hip = _evaluate(tau, path, T, l1, l2, hip_fraction)
+    return StepReference(tau * T, theta, dtheta, ddtheta, foot, hip, path, T, float(l1), float(l2),
+                         float(hip_fraction))
 
 
 @dataclass(frozen=True)
