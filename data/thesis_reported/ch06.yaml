@@ -124,7 +124,8 @@
   kind: stochastic
   tolerance: 0.02
   note: Learned maximum step height. Tolerance 0.02 m, about the spacing of the height set [0.08 0.1 0.125 0.15
-    0.175] m of §6.3.1.3.
+    0.175] m of §6.3.1.3. Steps before the crossing step keep the planner's lowest height, so ch06_gait.tab6_1
+    records them as holding by construction; the printed 0.085 m is not a member of that set.
   missing_information: '§6.3.1.3 reruns ''the example described in chapter 5'' without restating it: obstacle size
     and height, initial distance, the obstacle-velocity sequence of the printed run, MF counts/centres, exploration
     probability and reward variant are not given [C7, C9-C12]'
@@ -135,7 +136,8 @@
   kind: stochastic
   tolerance: 0.02
   note: Learned maximum step height. Tolerance 0.02 m, about the spacing of the height set [0.08 0.1 0.125 0.15
-    0.175] m of §6.3.1.3.
+    0.175] m of §6.3.1.3. Steps before the crossing step keep the planner's lowest height, so ch06_gait.tab6_1
+    records them as holding by construction; the printed 0.085 m is not a member of that set.
   missing_information: '§6.3.1.3 reruns ''the example described in chapter 5'' without restating it: obstacle size
     and height, initial distance, the obstacle-velocity sequence of the printed run, MF counts/centres, exploration
     probability and reward variant are not given [C7, C9-C12]'
@@ -146,7 +148,8 @@
   kind: stochastic
   tolerance: 0.02
   note: Learned maximum step height. Tolerance 0.02 m, about the spacing of the height set [0.08 0.1 0.125 0.15
-    0.175] m of §6.3.1.3.
+    0.175] m of §6.3.1.3. Steps before the crossing step keep the planner's lowest height, so ch06_gait.tab6_1
+    records them as holding by construction; the printed 0.085 m is not a member of that set.
   missing_information: '§6.3.1.3 reruns ''the example described in chapter 5'' without restating it: obstacle size
     and height, initial distance, the obstacle-velocity sequence of the printed run, MF counts/centres, exploration
     probability and reward variant are not given [C7, C9-C12]'
@@ -157,7 +160,8 @@
   kind: stochastic
   tolerance: 0.02
   note: Learned maximum step height. Tolerance 0.02 m, about the spacing of the height set [0.08 0.1 0.125 0.15
-    0.175] m of §6.3.1.3.
+    0.175] m of §6.3.1.3. Steps before the crossing step keep the planner's lowest height, so ch06_gait.tab6_1
+    records them as holding by construction; the printed 0.085 m is not a member of that set.
   missing_information: '§6.3.1.3 reruns ''the example described in chapter 5'' without restating it: obstacle size
     and height, initial distance, the obstacle-velocity sequence of the printed run, MF counts/centres, exploration
     probability and reward variant are not given [C7, C9-C12]'

@@ -488,10 +488,16 @@ def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None,
             rid = f"tab6.1.step{k}.{name}"
             if k in m.index:
                 sub = long[long["step"] == k]
+                fixed = col == "h" and not sub["crossing"].any()
                 values.append(Value(rid, float(m[k]), spread=float(sd[k]) if n[k] > 1 else 0.0,
                                     seeds=tuple(int(x) for x in sub["seed"]),
                                     detail=f"mean ± s.d. over {n[k]} seeds' first successful greedy test episode; "
-                                           f"columns aligned on the crossing step (= step 5)"))
+                                           f"columns aligned on the crossing step (= step 5)",
+                                    verdict=repro.BY_CONSTRUCTION if fixed else None,
+                                    reason=(f"not learned: FootstepPlanner keeps the lowest height of the set "
+                                            f"({min(S.heights)} m) on every step that is not predicted to cross, and "
+                                            f"this column holds no crossing step; the printed 0.085 m is not in the "
+                                            f"thesis's own height set") if fixed else ""))
     hits, n_ok = last_only_share(runs)
     vruns = plans(seeds, every_step_height=True) if variant_runs is None else variant_runs
     vhits, vn = last_only_share(vruns)
@@ -504,7 +510,7 @@ def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None,
                                "construction; only the raised crossing step is learned. The every-step variant "
                                "(detail) shows how often the pattern survives when it is not built in"))
     for v in list(values):
-        if v.id.startswith("tab6.1.step") and v.spread and v.seeds and len(v.seeds) > 2:
+        if v.id.startswith("tab6.1.step") and v.spread and v.seeds and len(v.seeds) > 2 and v.verdict is None:
             col = {"length": "L", "time": "T", "max_height": "h"}[v.id.split(".")[-1]]
             k = int(v.id.split(".")[2][4:])
             x = long.loc[long["step"] == k, col].to_numpy()
