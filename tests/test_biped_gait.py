@@ -173,6 +173,7 @@ def test_step_reference_closes_fk_and_derivatives(Lp, L, h, T, kappa):
     assert np.abs(d - ref.dtheta)[2:-2].max() < 5e-3 * scale_v
     assert np.abs(dd - ref.ddtheta)[2:-2].max() < 2e-2 * scale_a
     assert np.all(ref.joints["swing_knee"] > 0)
+    assert np.all(ref.foot[:, 1] < fk["swing_knee"][:, 1]) and np.all(ref.foot[:, 1] < ref.hip[:, 1])
     th, dth, ddth = ref.at(ref.t[[0, 7, -1]])
     assert np.allclose(th, ref.theta[[0, 7, -1]]) and np.allclose(dth, ref.dtheta[[0, 7, -1]])
     assert np.allclose(ddth, ref.ddtheta[[0, 7, -1]])

@@ -155,7 +155,7 @@
   printed: b_i = −(h_i/6)[…] − (h_i/3) z_i + (y_{i+1} − y_i)/h_i
   problem: 'the first term has lost its factor: it should be −(h_i/6) z_{i+1}'
   choice: 'confirmed correction: b_i = −(h_i/6) z_{i+1} − (h_i/3) z_i + (y_{i+1} − y_i)/h_i reproduces SciPy''s natural
-    spline (the printed term without z_{i+1} cannot)'
+    spline'
   checked_in: tests/test_biped_gait.py::test_thesis_spline_equals_scipy_natural; ch06_biped_control.ipynb
 - where: eq 6.84
   printed: u_1 = 2(h_0 − h_1); v_1 = 6(b_1 − b_0)
@@ -260,7 +260,8 @@
     kinematics only if in addition the foot is below the knee and θ2 and H = P3x − P2x have the same sign. With
     atan2 the sign condition disappears, but the ''−'' branch of the shank still assumes the foot is below the knee'
   choice: 'confirmed for the thigh (knee-forward branch with atan2); rejected for the shank, which the library takes
-    as θ5 = atan2(b, a). Along all swing paths of this book the foot stays below hip and knee'
+    as θ5 = atan2(b, a). Along the swing paths of this book the foot stays below hip and knee (asserted in the
+    step-reference test), where the corrected 6.102 and the library agree'
   checked_in: tests/test_biped_gait.py::test_printed_formulas_where_they_hold; ch06_biped_control.ipynb
 - where: §6.3.1.2 stance-leg angle θ1 over a step
   printed: θ1 and the stance foot are 'taken as primary condition'; Figs 6.7-6.8 plot against θ1

@@ -690,9 +690,10 @@ def fig6_15(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
                      "picks one, and the branches never meet along the paths (knee never straight), so the chosen "
                      "branch is unique and continuous by the rule and our κ"),
         Value("fig6.15.steps_over", bool((chk["clearance of crossing step (m)"] > 0).all()), seeds=sd,
-              detail=f"spline foot clears the moving obstacle (0.1 m high) on the crossing step in "
+              detail=f"plans are successful episodes of the step-over environment, which checks the Ch 5 sine arc; "
+                     f"the spline foot clears the moving obstacle ({S.obstacle_height} m high) on the crossing step in "
                      f"{int((chk['clearance of crossing step (m)'] > 0).sum())}/{len(chk)} plans; min clearance "
-                     f"{chk['clearance of crossing step (m)'].min():+.4f} m (the planner itself checks the Ch 5 sine arc)"),
+                     f"{chk['clearance of crossing step (m)'].min():+.4f} m"),
     ]
     return Result(plotting.stamp(fig, seeds=[r["seed"]]), values=vals, extras={"checks": chk})
 
