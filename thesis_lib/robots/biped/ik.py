@@ -16,7 +16,8 @@ knee = thigh − shank (flexion positive, knee in front of the hip–foot line; 
 means knee ≥ 0).
 
 :func:`swing_leg_ik` solves ``A sin θ4 + B cos θ4 = C`` (eqs 6.90 with ``l2²``, 6.92) with ``atan2`` and the
-branch of eq 6.102 (knee forward), then the shank from eqs 6.96–6.99. :func:`thesis_ik_printed` evaluates the
+branch of eq 6.102 (knee forward), then the shank from the knee-to-foot vector (a, b) of eqs 6.88–6.89, which
+also fixes the quadrant that eq 6.96 alone leaves open. :func:`thesis_ik_printed` evaluates the
 printed formulas literally (single-argument arctangent of a ratio, printed signs) for the tests and the
 notebook, which show where they fail.
 """
