@@ -342,12 +342,15 @@ def sign_table(fractions: Sequence[float] = (0.51, 0.6, 0.75, 1.0)) -> pd.DataFr
     """Range of θ2ᵗʰ (swing thigh) and θ3ᵗʰ (relative knee) over the example step for several hip fractions κ."""
     rows = []
     for kap in fractions:
-        sym = thesis_symbols(example_step(hip_fraction=kap))
+        ref = example_step(hip_fraction=kap)
+        sym = thesis_symbols(ref)
+        shank = ref.theta[:, 4]
         rows.append({"κ": kap, "θ2 min (deg)": np.degrees(sym["theta2"].min()),
                      "θ2 max (deg)": np.degrees(sym["theta2"].max()),
                      "θ3 min (deg)": np.degrees(sym["theta3"].min()), "θ3 max (deg)": np.degrees(sym["theta3"].max()),
                      "θ2 takes both signs": bool(sym["theta2"].min() < 0 < sym["theta2"].max()),
-                     "θ3 takes both signs": bool(sym["theta3"].min() < 0 < sym["theta3"].max())})
+                     "θ3 takes both signs": bool(sym["theta3"].min() < 0 < sym["theta3"].max()),
+                     "shank θ5 takes both signs": bool(shank.min() < 0 < shank.max())})
     return pd.DataFrame(rows)
 
 
@@ -379,7 +382,8 @@ def fig6_8(seeds=None) -> Result:
         val = Value("fig6.8.angles_both_signs", None, verdict=repro.INCONCLUSIVE, detail=detail,
                     reason="whether the swing-thigh angle changes sign depends on the unstated stance-leg law "
                            "(hip fraction κ; sign change for κ near 1/2, not for larger κ); the relative knee angle "
-                           "θ3ᵗʰ keeps one sign (knee never bends backward) for every κ"
+                           "θ3ᵗʰ keeps one sign (knee never bends backward) for every κ; the absolute shank angle "
+                           "(the prose's reading of θ3) is in the table"
                            + (f"; with our κ = {S.hip_fraction:g} θ2 changes sign: "
                               f"{bool(mine['θ2 takes both signs'].iloc[0])}" if len(mine) else ""))
     return Result(plotting.stamp(fig), values=[val], extras={"sign_table": tab})
