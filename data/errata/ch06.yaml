@@ -347,8 +347,11 @@
   printed: θ1 = ankle, θ2 = knee, θ3 = hip (Fig 6.1); θ_i absolute link angles with θ3 = trunk (Fig 6.2); θ1 stance
     leg, θ2 swing thigh, θ3 swing shank (§6.3.1.2.1)
   problem: the same symbols carry three different meanings in one chapter (inventory C17)
-  choice: 'pending: chapter 6 not yet reproduced'
-  checked_in: ch06_biped_control.ipynb
+  choice: 'our reading: one convention for the whole book, the absolute link angles of Fig 6.2 and eqs 6.1-6.46 (θ1
+    stance shank, θ2 stance thigh, θ3 torso, θ4 swing thigh, θ5 swing shank); the IK section''s symbols are mapped to
+    it by ik.from_thesis_angles, and Fig 6.1''s joint angles are the relative angles of ik.joint_angles'
+  checked_in: tests/test_biped_gait.py::test_printed_formulas_where_they_hold; tests/test_biped_gait.py::test_joint_angle_signs;
+    ch06_biped_control.ipynb
 - where: link labels A-E (§6.2.1)
   printed: A = shank, B = thigh, C = upper body, D/E = 'thigh and shank of stance leg'
   problem: eqs 6.4/6.5 build A and B from θ1, θ2 (the stance chain of 6.1) and D/E from θ4, θ5 (the swing chain of 6.2),
