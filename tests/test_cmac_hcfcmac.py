@@ -29,8 +29,9 @@ def brute_force_merges(x, y, n_clusters, phi, low, high):
 
     def cost(a, b):
         va, vb = a[2] / a[1], b[2] / b[1]
-        dv = abs(va[0] - vb[0]) if k == 1 else math.sqrt(float(((va - vb) ** 2).sum())) / math.sqrt(k)
-        return phi * dv + (1 - phi) * abs((a[3] + a[4]) / 2 - (b[3] + b[4]) / 2)
+        # the same floating-point operations as the library, so that exact ties are broken the same way
+        return phi * math.dist(va.tolist(), vb.tolist()) / math.sqrt(k) + (1.0 - phi) * abs(
+            (a[3] + a[4]) / 2 - (b[3] + b[4]) / 2)
 
     while len(clusters) > n_clusters:
         costs = [cost(clusters[i], clusters[i + 1]) for i in range(len(clusters) - 1)]
