@@ -11,11 +11,12 @@ from thesis_lib.rl import exploration as xp
 from thesis_lib.rl.grid import GridWorld, load_fig5_4
 from thesis_lib.rl.qlearning import QLearner, convergence_episode, q_update, run_grid_batch, watkins_q_lambda
 
-MAP = (config.DATA_DIR / "grid_fig5_4.txt").read_text(encoding="utf-8")
+MAP_PATH = config.DATA_DIR / "grid_fig5_4.txt"
+MAP = MAP_PATH.read_text(encoding="utf-8")
 
 
 def test_fig5_4_map_geometry():
-    g = load_fig5_4()
+    g = load_fig5_4(MAP_PATH)
     assert (g.W, g.H) == (10, 10)
     assert g.start_xy == (2, 2) and g.goal_xy == (9, 2)
     assert g.wall[0].all() and g.wall[-1].all() and g.wall[:, 0].all() and g.wall[:, -1].all()
@@ -53,20 +54,20 @@ def test_invalid_maps_raise(text, match):
 
 def test_bad_options_raise():
     with pytest.raises(ValueError, match="reward"):
-        load_fig5_4(reward="nope")
+        load_fig5_4(MAP_PATH, reward="nope")
     with pytest.raises(ValueError, match="crash"):
-        load_fig5_4(crash="bounce")
+        load_fig5_4(MAP_PATH, crash="bounce")
     with pytest.raises(TypeError):
         GridWorld.from_text(123)
 
 
 @pytest.mark.parametrize("reward", ["eq5.11", "eq5.11_additive", "shortest", "avoidance"])
 def test_check_env_grid(reward):
-    check_env(load_fig5_4(reward=reward), skip_render_check=True)
+    check_env(load_fig5_4(MAP_PATH, reward=reward), skip_render_check=True)
 
 
 def test_rewards_match_equations_5_11_5_12():
-    g = load_fig5_4(reward="eq5.11")
+    g = load_fig5_4(MAP_PATH, reward="eq5.11")
     s = g.index(2, 2)
     # moving down from (2, 2) hits the border wall: crash, -1, stay
     assert g.crash_table[s, 1] and g.next_state[s, 1] == s and g.reward_table[s, 1] == -1.0
@@ -74,21 +75,21 @@ def test_rewards_match_equations_5_11_5_12():
     assert g.reward_table[s, 2] == pytest.approx(-6.0)
     s_next_to_goal = g.index(9, 3)
     assert g.reward_table[s_next_to_goal, 1] == 1.0 and g.done_table[s_next_to_goal, 1]
-    add = load_fig5_4(reward="eq5.11_additive")
+    add = load_fig5_4(MAP_PATH, reward="eq5.11_additive")
     # additive reading: a crash is never cheaper than any legal move from the same cell
     for cell in range(add.n_states):
         legal = ~add.crash_table[cell]
         if legal.any() and add.crash_table[cell].any():
             assert add.reward_table[cell, add.crash_table[cell]].max() <= add.reward_table[cell, legal].min()
-    sp = load_fig5_4(reward="shortest")
+    sp = load_fig5_4(MAP_PATH, reward="shortest")
     assert set(np.unique(sp.reward_table)) <= {-1.0, 0.0}
-    av = load_fig5_4(reward="avoidance")
+    av = load_fig5_4(MAP_PATH, reward="avoidance")
     assert np.all((av.reward_table == -1.0) == av.crash_table)
 
 
 def test_crash_modes():
-    stay = load_fig5_4(crash="stay")
-    term = load_fig5_4(crash="terminate")
+    stay = load_fig5_4(MAP_PATH, crash="stay")
+    term = load_fig5_4(MAP_PATH, crash="terminate")
     s = stay.start
     stay.reset(seed=0)
     obs, r, terminated, truncated, info = stay.step(1)
@@ -99,7 +100,7 @@ def test_crash_modes():
 
 
 def test_q_learning_reaches_bfs_optimal_path():
-    g = load_fig5_4(reward="eq5.11_additive")
+    g = load_fig5_4(MAP_PATH, reward="eq5.11_additive")
     res = run_grid_batch(g, n_agents=4, n_episodes=300, exploration="pseudo_exhaustive", P=0.9, gamma=0.9,
                          beta=1.0, seed=0, track_greedy=True)
     for b in range(4):
@@ -113,7 +114,7 @@ def test_q_learning_reaches_bfs_optimal_path():
 
 def test_literal_eq5_11_prefers_crashing():
     """Read literally, eq 5.11 makes a crash (-1) cheaper than moving far from the goal."""
-    g = load_fig5_4(reward="eq5.11")
+    g = load_fig5_4(MAP_PATH, reward="eq5.11")
     res = run_grid_batch(g, n_agents=2, n_episodes=5, max_steps=300, P=0.9, gamma=0.9, beta=1.0, seed=1)
     s = g.start
     best = np.argmax(res.Q[0, s])
@@ -121,7 +122,7 @@ def test_literal_eq5_11_prefers_crashing():
 
 
 def test_batch_agents_are_independent_of_batch_size():
-    g = load_fig5_4(reward="shortest")
+    g = load_fig5_4(MAP_PATH, reward="shortest")
     a = run_grid_batch(g, n_agents=3, n_episodes=20, seed=5)
     b = run_grid_batch(g, n_agents=3, n_episodes=20, seed=5)
     np.testing.assert_array_equal(a.returns, b.returns)
@@ -201,7 +202,7 @@ def test_convergence_episode_definition():
 
 
 def test_watkins_q_lambda_learns_shortest_path():
-    g = load_fig5_4(reward="eq5.11_additive")
+    g = load_fig5_4(MAP_PATH, reward="eq5.11_additive")
     Q, R, L = watkins_q_lambda(g, n_episodes=150, lam=0.8, gamma=0.9, alpha=0.5, epsilon=0.1, seed=0)
     assert len(g.greedy_path(Q)) - 1 == 13
     assert np.mean(L[-20:]) < np.mean(L[:5])

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
@@ -25,9 +26,11 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
+from scipy import stats
 
-from thesis_lib import config, plotting
-from thesis_lib.experiments import register
+from thesis_lib import config, plotting, repro
+from thesis_lib.experiments import Result, Value, register
+from thesis_lib.parallel import map_seeds
 from thesis_lib.rl.fuzzy_sets import TriangularPartition
 from thesis_lib.rl.grid import GridWorld, load_fig5_4
 from thesis_lib.rl.planner import FootstepPlanner, evaluate, rollout
@@ -59,10 +62,51 @@ CFG_TAB_5_2 = CFG_TAB_5_1.with_(d0=1.0, velocity=ConstantVelocity(0.0, 0.3))
 TAB_5_2_SPEED = 0.15  # m/s, the constant speed of the Table 5.2 example (not given by the thesis)
 TEST_SEED = 20240
 SUCCESS_THRESHOLD = 0.8
+GRID_MAP = config.DATA_DIR / "grid_fig5_4.txt"
 
 
-def _seeds(seeds: Sequence[int] | None, quick: int, full: int) -> tuple[int, ...]:
-    return tuple(config.seeds(quick=quick, full=full) if seeds is None else list(seeds))
+@dataclass(frozen=True)
+class Ch05Settings:
+    """Run scale of every Chapter 5 experiment (the notebook prints both modes side by side)."""
+
+    grid_seeds: int            # agents per exploration rule, Figs 5.5-5.6
+    grid_episodes: int         # training episodes per agent, Figs 5.5-5.6
+    grid_max_steps: int        # moves per episode at most
+    literal_seeds: int         # agents of the literal-eq-5.11 demonstration
+    literal_episodes: int
+    sensitivity_seeds: int     # agents per rule in the β = 1 / P = 0.7 sensitivity table
+    sensitivity_episodes: int
+    stepover_seeds: int        # planners per setting, Figs 5.12-5.14 and the learner comparison
+    checkpoint_every: int      # evaluation interval of the learning curves (episodes)
+    last_checkpoint: int       # training length of the learning curves (episodes)
+    panel_episodes: tuple[int, ...]  # training lengths of the four Fig 5.12 panels (not given by the thesis)
+    random_episodes: int       # training episodes, Fig 5.14
+    table_seeds: int           # planners per table setting, Tables 5.1-5.2
+    table_episodes: int        # training episodes, Tables 5.1-5.2
+    statistics_episodes: int   # greedy test episodes per planner for the table / Fig 5.14 statistics
+    alt_epsilon_seeds: int     # planners trained under the other reading of P_ε (random action w.p. 0.9)
+
+
+SETTINGS = config.Scale(
+    quick=Ch05Settings(grid_seeds=20, grid_episodes=600, grid_max_steps=1000, literal_seeds=5, literal_episodes=5,
+                       sensitivity_seeds=20, sensitivity_episodes=400, stepover_seeds=2, checkpoint_every=25,
+                       last_checkpoint=200, panel_episodes=(25, 50, 100, 200), random_episodes=300,
+                       table_seeds=2, table_episodes=300, statistics_episodes=40, alt_epsilon_seeds=3),
+    full=Ch05Settings(grid_seeds=30, grid_episodes=3000, grid_max_steps=1000, literal_seeds=5, literal_episodes=10,
+                      sensitivity_seeds=20, sensitivity_episodes=1000, stepover_seeds=5, checkpoint_every=25,
+                      last_checkpoint=600, panel_episodes=(50, 100, 200, 600), random_episodes=1000,
+                      table_seeds=3, table_episodes=1000, statistics_episodes=100, alt_epsilon_seeds=3),
+)
+
+
+def _seeds(seeds: Sequence[int] | None, n: int) -> tuple[int, ...]:
+    return tuple(range(n)) if seeds is None else tuple(int(s) for s in seeds)
+
+
+def _sd(x) -> float:
+    """Sample standard deviation (0 for a single value)."""
+    x = np.asarray(x, dtype=float)
+    return float(x.std(ddof=1)) if x.size > 1 else 0.0
 
 
 def test_velocities(n: int = 1000, low: float = 0.0, high: float = 0.3) -> np.ndarray:
@@ -73,28 +117,79 @@ def test_velocities(n: int = 1000, low: float = 0.0, high: float = 0.3) -> np.nd
 # ============================================================================ grid world (§5.3)
 
 def grid(reward: str = GRID_REWARD, **kwargs: Any) -> GridWorld:
-    return load_fig5_4(reward=reward, **kwargs)
+    return load_fig5_4(GRID_MAP, reward=reward, **kwargs)
+
+
+def _grid_method(k: int, seeds: tuple[int, ...], n_episodes: int, max_steps: int, beta: float, P: float,
+                 gamma: float) -> GridBatchResult:
+    """Worker: exploration rule ``METHODS[k]``, one lockstep batch of ``len(seeds)`` agents (stream [k, *seeds])."""
+    return run_grid_batch(grid(), n_agents=len(seeds), n_episodes=n_episodes, max_steps=max_steps,
+                          exploration=METHODS[k], P=P, gamma=gamma, beta=beta,
+                          seed=np.random.default_rng([k, *seeds]), track_greedy=True)
 
 
 @lru_cache(maxsize=8)
 def _grid_runs(seeds: tuple[int, ...], n_episodes: int, max_steps: int, beta: float, P: float,
                gamma: float) -> dict[str, GridBatchResult]:
-    g = grid()
-    out = {}
-    for k, m in enumerate(METHODS):
-        out[m] = run_grid_batch(g, n_agents=len(seeds), n_episodes=n_episodes, max_steps=max_steps, exploration=m,
-                                P=P, gamma=gamma, beta=beta, seed=np.random.default_rng([k, *seeds]),
-                                track_greedy=True)
+    # The agents of one rule already run as one vectorised batch; the two rules are the parallel tasks.
+    res = map_seeds(_grid_method, range(len(METHODS)), seeds, n_episodes, max_steps, beta, P, gamma)
+    return dict(zip(METHODS, res))
+
+
+def grid_runs(seeds: Sequence[int] | None = None, n_episodes: int | None = None, max_steps: int | None = None,
+              **params: float) -> dict[str, GridBatchResult]:
+    """Both exploration methods on the Fig 5.4 map, one lockstep batch of agents per method (cached)."""
+    S = SETTINGS.current
+    seeds = _seeds(seeds, S.grid_seeds)
+    n_episodes = S.grid_episodes if n_episodes is None else int(n_episodes)
+    max_steps = S.grid_max_steps if max_steps is None else int(max_steps)
+    p = {**GRID_PARAMS, **params}
+    return _grid_runs(seeds, n_episodes, max_steps, float(p["beta"]), float(p["P"]), float(p["gamma"]))
+
+
+def _optimal_flags(g: GridWorld, res: GridBatchResult) -> list[bool]:
+    L_star = g.shortest_path_length()
+    out = []
+    for q in res.Q:
+        path = g.greedy_path(q)
+        out.append(len(path) - 1 == L_star and path[-1] == g.goal_xy)
     return out
 
 
-def grid_runs(seeds: Sequence[int] | None = None, n_episodes: int | None = None, max_steps: int = 1000,
-              **params: float) -> dict[str, GridBatchResult]:
-    """Both exploration methods on the Fig 5.4 map, one lockstep batch of agents per method (cached)."""
-    seeds = _seeds(seeds, quick=20, full=30)
-    n_episodes = config.pick(quick=600, full=3000) if n_episodes is None else int(n_episodes)
-    p = {**GRID_PARAMS, **params}
-    return _grid_runs(seeds, n_episodes, max_steps, float(p["beta"]), float(p["P"]), float(p["gamma"]))
+@register("tab5.x_literal_reward", kind="table", chapter=5,
+          title="The literal eq 5.11 reward makes crashing the best action (short demonstration)")
+def tab5_x_literal_reward(seeds=None) -> Result:
+    """Train a few agents under the literal eq 5.11 (β = 1) and report per agent whether the greedy action at
+    the start is a crash, the share of recent episodes that reach the goal and the crashes per episode."""
+    S = SETTINGS.current
+    seeds = _seeds(seeds, S.literal_seeds)
+    literal = grid(reward="eq5.11")
+    lit = run_grid_batch(literal, n_agents=len(seeds), n_episodes=S.literal_episodes, max_steps=S.grid_max_steps,
+                         exploration="pseudo_stochastic", P=GRID_PARAMS["P"], gamma=GRID_PARAMS["gamma"], beta=1.0,
+                         seed=np.random.default_rng([7, *seeds]))
+    s0 = literal.start
+    tail = min(3, S.literal_episodes)
+    df = pd.DataFrame({"agent": list(range(len(seeds))),
+                       "greedy action at start is a crash": [bool(literal.crash_table[s0, np.argmax(q[s0])])
+                                                             for q in lit.Q],
+                       f"goal reached, last {tail} episodes (%)": 100 * lit.reached[:, -tail:].mean(axis=1),
+                       f"crashes per episode, last {tail}": lit.crashes[:, -tail:].mean(axis=1)})
+    return Result(df, extras={"episodes": S.literal_episodes})
+
+
+@register("tab5.x_sensitivity", kind="table", chapter=5,
+          title="Policy-convergence episode under β = 1 (eq 5.3) and under more exploration (P = 0.7)")
+def tab5_x_sensitivity(seeds=None) -> pd.DataFrame:
+    S = SETTINGS.current
+    seeds = _seeds(seeds, S.sensitivity_seeds)
+    rows = []
+    for label, params in (("β = 1 (eq 5.3)", {"beta": 1.0}), ("P = 0.7", {"P": 0.7})):
+        rr = grid_runs(seeds, n_episodes=S.sensitivity_episodes, **params)
+        for m, r in rr.items():
+            c = r.policy_convergence_episode()
+            rows.append({"setting": label, "method": METHOD_LABEL[m], "converged episode (mean)": c.mean(),
+                         "s.d.": _sd(c), "optimal at end": r.greedy_optimal[:, -1].mean()})
+    return pd.DataFrame(rows)
 
 
 def convergence_table(runs: dict[str, GridBatchResult], window: int = 50, tol: float = 0.1) -> pd.DataFrame:
@@ -140,24 +235,34 @@ def fig5_4(seeds=None) -> Figure:
 
 
 @register("fig5.5", kind="figure", chapter=5, title="Greedy paths learned with pseudo-stochastic (a) and pseudo-exhaustive (b) exploration")
-def fig5_5(seeds=None, runs: dict[str, GridBatchResult] | None = None) -> Figure:
+def fig5_5(seeds=None, runs: dict[str, GridBatchResult] | None = None) -> Result:
+    seeds = _seeds(seeds, SETTINGS.current.grid_seeds)
     runs = grid_runs(seeds) if runs is None else runs
     g = grid()
     fig, axes = plotting.subplots(1, 2, figsize=(9, 4.6))
     L_star = g.shortest_path_length()
+    opt = {m: _optimal_flags(g, runs[m]) for m in METHODS}
     for ax, (panel, m) in zip(axes, zip("ab", METHODS)):
         res = runs[m]
         _draw_map(ax, g)
         path = g.greedy_path(res.Q[0])
         ax.plot(*zip(*path), "o-", color="tab:green", ms=5, lw=1.2)
-        n_opt = int(sum(len(g.greedy_path(q)) - 1 == L_star and g.greedy_path(q)[-1] == g.goal_xy for q in res.Q))
         ax.set_title(f"({panel}) {METHOD_LABEL[m]}: seed 0 path = {len(path) - 1} moves\n"
-                     f"{n_opt}/{len(res.Q)} seeds optimal (BFS = {L_star})", fontsize=9)
-    return plotting.stamp(fig, seeds=list(range(len(runs[METHODS[0]].Q))))
+                     f"{sum(opt[m])}/{len(res.Q)} seeds optimal (BFS = {L_star})", fontsize=9)
+    plotting.stamp(fig, seeds=list(seeds))
+    both = all(all(v) for v in opt.values())
+    detail = "; ".join(f"{METHOD_LABEL[m]}: {sum(v)}/{len(v)} seeds with a {L_star}-move greedy path"
+                       for m, v in opt.items())
+    return Result(fig, [Value("fig5.5.both_optimal", both, seeds=seeds, detail=detail)],
+                  extras={"seeds": seeds, "episodes": int(runs[METHODS[0]].returns.shape[1]),
+                          "agent_steps": int(sum(r.total_steps.sum() for r in runs.values()))})
 
 
 @register("fig5.6", kind="figure", chapter=5, title="Sum of rewards per episode, pseudo-stochastic (a) and pseudo-exhaustive (b)")
-def fig5_6(seeds=None, runs: dict[str, GridBatchResult] | None = None) -> Figure:
+def fig5_6(seeds=None, runs: dict[str, GridBatchResult] | None = None) -> Result:
+    """Reward sums, the policy-convergence episodes (mean ± s.d. over seeds) and a Welch t-test of
+    "pseudo-exhaustive converges sooner" (one-sided claim, decided at p < 0.05)."""
+    seeds = _seeds(seeds, SETTINGS.current.grid_seeds)
     runs = grid_runs(seeds) if runs is None else runs
     fig, axes = plotting.subplots(1, 2, figsize=(10, 3.8), sharey=True)
     for ax, (panel, m) in zip(axes, zip("ab", METHODS)):
@@ -173,7 +278,24 @@ def fig5_6(seeds=None, runs: dict[str, GridBatchResult] | None = None) -> Figure
         ax.legend(loc="lower right")
     axes[0].set_ylabel("sum of rewards in the episode (–)")
     axes[0].set_yscale("symlog", linthresh=100)
-    return plotting.stamp(fig, seeds=list(range(runs[METHODS[0]].returns.shape[0])))
+    plotting.stamp(fig, seeds=list(seeds))
+
+    pol = {m: r.policy_convergence_episode() for m, r in runs.items()}
+    settings = f"policy convergence, β = {GRID_PARAMS['beta']}, γ = {GRID_PARAMS['gamma']}, P = {GRID_PARAMS['P']}"
+    values = [Value(rid, float(pol[m].mean()), spread=_sd(pol[m]), seeds=seeds, detail=settings)
+              for m, rid in (("pseudo_stochastic", "fig5.6.conv_stochastic"),
+                             ("pseudo_exhaustive", "fig5.6.conv_exhaustive"))]
+    t = stats.ttest_ind(pol["pseudo_exhaustive"], pol["pseudo_stochastic"], equal_var=False)
+    faster = pol["pseudo_exhaustive"].mean() < pol["pseudo_stochastic"].mean()
+    welch = f"Welch t-test exhaustive vs stochastic: t = {t.statistic:.2f}, p = {t.pvalue:.2g}"
+    values.append(Value("fig5.6.exhaustive_faster", bool(faster and t.pvalue < 0.05), seeds=seeds,
+                        detail=f"mean {pol['pseudo_exhaustive'].mean():.1f} vs {pol['pseudo_stochastic'].mean():.1f} "
+                               f"episodes, Welch p = {t.pvalue:.2g}"))
+    neg = all((r.returns < 0).all() for r in runs.values())
+    values.append(Value("fig5.6.sum_negative", neg,
+                        detail="every episode of every seed and method has a negative reward sum" if neg
+                        else "some episode has a reward sum >= 0"))
+    return Result(fig, values, extras={"convergence": convergence_table(runs), "welch": welch})
 
 
 # ============================================================================ membership functions
@@ -196,14 +318,17 @@ def _plot_partition(ax, p: TriangularPartition, xlabel: str) -> None:
 
 
 @register("fig5.10", kind="figure", chapter=5, title="Membership functions of obstacle velocity (a) and distance (b)")
-def fig5_10(seeds=None) -> Figure:
+def fig5_10(seeds=None) -> Result:
     pd_, pv = stepover_partitions()
     fig, axes = plotting.subplots(1, 2, figsize=(10, 3.2))
     _plot_partition(axes[0], pv, "obstacle velocity $v_o$ (m/s)")
     axes[0].set_title(f"(a) {pv.n} MFs for $v_o$")
     _plot_partition(axes[1], pd_, "distance to obstacle $d_o$ (m)")
     axes[1].set_title(f"(b) {pd_.n} MFs for $d_o$ ({pd_.n} × {pv.n} = {pd_.n * pv.n} rules)")
-    return plotting.stamp(fig)
+    plotting.stamp(fig)
+    rb = FootstepPlanner(CFG_5_12).rule_base
+    return Result(fig, [Value("sec5.7.n_rules", rb.n_rules, detail="11 MFs for d_o × 6 for v_o (the §5.7 reading)")],
+                  extras={"rule_base": rb})
 
 
 @register("fig5.11", kind="figure", chapter=5, title="Membership functions of the step length (input of the step-height learner)")
@@ -217,9 +342,9 @@ def fig5_11(seeds=None) -> Figure:
 
 # ============================================================================ step-over learning
 
-@lru_cache(maxsize=32)
-def _learning_run(cfg: StepOverConfig, learner: str, seed: int, checkpoints: tuple[int, ...],
-                  epsilon: float, keep: tuple[int, ...]) -> dict[str, Any]:
+def _learning_run(seed: int, cfg: StepOverConfig, learner: str, checkpoints: tuple[int, ...], epsilon: float,
+                  keep: tuple[int, ...]) -> dict[str, Any]:
+    """Worker: train one planner (all randomness from ``seed``), evaluating it greedily at each checkpoint."""
     params = {**SOFQL_PARAMS, "epsilon": epsilon}
     planner = FootstepPlanner(cfg, learner=learner, seed=seed, **params)
     vs = test_velocities() if isinstance(cfg.velocity, ConstantVelocity) else None
@@ -238,26 +363,33 @@ def _learning_run(cfg: StepOverConfig, learner: str, seed: int, checkpoints: tup
     return {"curve": pd.DataFrame(rows), "planner": planner, "evals": kept}
 
 
+_LEARNING_CACHE: dict[tuple[Any, ...], dict[str, Any]] = {}
+
+
 def learning_runs(cfg: StepOverConfig = CFG_5_12, learner: str = "sofql", seeds: Sequence[int] | None = None,
                   checkpoints: Sequence[int] | None = None, epsilon: float = 0.1,
                   keep: Sequence[int] = ()) -> list[dict[str, Any]]:
-    """Train one planner per seed, evaluating the greedy policy on the test set at each checkpoint (cached)."""
-    seeds = _seeds(seeds, quick=2, full=5)
-    if checkpoints is None:
-        checkpoints = default_checkpoints()
-    return [_learning_run(cfg, learner, int(s), tuple(int(c) for c in checkpoints), float(epsilon),
-                          tuple(int(k) for k in keep)) for s in seeds]
+    """Train one planner per seed, evaluating the greedy policy on the test set at each checkpoint.
+
+    The seeds not yet in this process's cache run in parallel (:func:`thesis_lib.parallel.map_seeds`); each
+    seed's run depends on that seed only, so the result is the same for any number of jobs."""
+    seeds = _seeds(seeds, SETTINGS.current.stepover_seeds)
+    checkpoints = default_checkpoints() if checkpoints is None else tuple(int(c) for c in checkpoints)
+    args = (cfg, learner, checkpoints, float(epsilon), tuple(int(k) for k in keep))
+    todo = [s for s in dict.fromkeys(seeds) if (s, *args) not in _LEARNING_CACHE]
+    for s, run in zip(todo, map_seeds(_learning_run, todo, *args)):
+        _LEARNING_CACHE[(s, *args)] = run
+    return [_LEARNING_CACHE[(s, *args)] for s in seeds]
 
 
 def default_checkpoints() -> tuple[int, ...]:
-    last = config.pick(quick=200, full=600)
-    step = config.pick(quick=25, full=25)
-    return tuple(range(step, last + 1, step))
+    S = SETTINGS.current
+    return tuple(range(S.checkpoint_every, S.last_checkpoint + 1, S.checkpoint_every))
 
 
 def panel_episodes() -> tuple[int, ...]:
     """Training lengths of the four panels of Fig 5.12 (not given by the thesis)."""
-    return config.pick(quick=(25, 50, 100, 200), full=(50, 100, 200, 600))
+    return SETTINGS.current.panel_episodes
 
 
 def curves(runs: list[dict[str, Any]]) -> pd.DataFrame:
@@ -296,10 +428,20 @@ def _success_vs_velocity(ax, evals, label: str, bins: int = 15) -> float:
     return rate
 
 
+def _last_rates(runs: list[dict[str, Any]]) -> np.ndarray:
+    """Greedy success rate (%) at the last checkpoint, one per seed."""
+    return 100 * np.array([r["curve"]["success rate"].iloc[-1] for r in runs])
+
+
+def _run_seeds(runs: list[dict[str, Any]]) -> tuple[int, ...]:
+    return tuple(int(r["curve"]["seed"].iloc[0]) for r in runs)
+
+
 @register("fig5.12", kind="figure", chapter=5, title="Success rate according to the number of training episodes")
-def fig5_12(seeds=None, runs: list[dict[str, Any]] | None = None) -> Figure:
+def fig5_12(seeds=None, runs: list[dict[str, Any]] | None = None) -> Result:
     panels = panel_episodes()
     runs = learning_runs(CFG_5_12, "sofql", seeds, keep=panels) if runs is None else runs
+    seeds = _run_seeds(runs)
     cur = curves(runs)
     fig, axes = plotting.subplots(1, 5, figsize=(15, 3.2), gridspec_kw={"width_ratios": [1.4, 1, 1, 1, 1]})
     g = cur.groupby("episodes")["success rate"]
@@ -314,7 +456,23 @@ def fig5_12(seeds=None, runs: list[dict[str, Any]] | None = None) -> Figure:
     for ax, (panel, p) in zip(axes[1:], zip("abcd", panels)):
         _success_vs_velocity(ax, [r["evals"][p] for r in runs], f"({panel}) {p} episodes")
     axes[1].set_ylabel("success (1) / crash (0)")
-    return plotting.stamp(fig, seeds=[int(r["curve"]["seed"].iloc[0]) for r in runs])
+    plotting.stamp(fig, seeds=list(seeds))
+
+    values = []
+    for panel, p in zip("abcd", panels):
+        vals = 100 * cur.loc[cur.episodes == p, "success rate"]
+        values.append(Value(f"fig5.12{panel}.success", float(vals.mean()), spread=_sd(vals), seeds=seeds,
+                            verdict=repro.MISSING,
+                            reason=f"thesis panel episode count not given; ours after {p} training episodes"))
+    wide = cur.pivot(index="episodes", columns="seed", values="success rate")
+    drops = int((wide.diff() < -0.05).to_numpy().sum())
+    changes = abs(wide.iloc[-1].mean() - wide.iloc[0].mean()) > 0.05
+    values.append(Value("fig5.12.depends_on_episodes", bool(changes and drops > 0), seeds=seeds,
+                        detail=f"mean success {100 * wide.iloc[0].mean():.1f} % after {wide.index[0]} episodes, "
+                               f"{100 * wide.iloc[-1].mean():.1f} % after {wide.index[-1]}; {drops} drops of more "
+                               "than 5 points between successive checkpoints"))
+    return Result(fig, values, extras={"success_by_checkpoint": (100 * wide).round(1).T, "curve": cur,
+                                       "runs": runs})
 
 
 def size_runs(sizes: Sequence[float] = (0.15, 0.35), seeds: Sequence[int] | None = None) -> dict[float, list[dict[str, Any]]]:
@@ -324,19 +482,34 @@ def size_runs(sizes: Sequence[float] = (0.15, 0.35), seeds: Sequence[int] | None
 
 
 @register("fig5.13", kind="figure", chapter=5, title="Success rate according to the size of the obstacle (0.15 m and 0.35 m)")
-def fig5_13(seeds=None, runs: dict[float, list[dict[str, Any]]] | None = None) -> Figure:
+def fig5_13(seeds=None, runs: dict[float, list[dict[str, Any]]] | None = None) -> Result:
+    """Success for obstacles of 0.15 m and 0.35 m; the trend claim also uses the 0.2 m planners of Fig 5.12."""
     runs = size_runs(seeds=seeds) if runs is None else runs
+    seeds = _run_seeds(next(iter(runs.values())))
     fig, axes = plotting.subplots(1, len(runs), figsize=(4.2 * len(runs), 3.2), sharey=True)
     axes = np.atleast_1d(axes)
     for ax, (panel, (L, rr)) in zip(axes, zip("abcdef", runs.items())):
         last = max(rr[0]["evals"])
         _success_vs_velocity(ax, [r["evals"][last] for r in rr], f"({panel}) obstacle {L:.2f} m, {last} episodes")
     axes[0].set_ylabel("success (1) / crash (0)")
-    return plotting.stamp(fig, seeds=[int(r["curve"]["seed"].iloc[0]) for r in next(iter(runs.values()))])
+    plotting.stamp(fig, seeds=list(seeds))
+
+    size_rate = {L: _last_rates(rr) for L, rr in runs.items()}
+    size_rate[0.2] = _last_rates(learning_runs(CFG_5_12, "sofql", seeds, keep=panel_episodes()))
+    values = [Value(rid, float(size_rate[L].mean()), spread=_sd(size_rate[L]), seeds=seeds,
+                    detail=f"{default_checkpoints()[-1]} training episodes")
+              for L, rid in ((0.15, "fig5.13a.success"), (0.35, "fig5.13b.success")) if L in size_rate]
+    if all(L in size_rate for L in (0.15, 0.35)):
+        trend = size_rate[0.15].mean() > size_rate[0.2].mean() > size_rate[0.35].mean()
+        values.append(Value("fig5.13.size_trend", bool(trend), seeds=seeds,
+                            detail=", ".join(f"{L} m: {size_rate[L].mean():.1f} %" for L in (0.15, 0.2, 0.35))))
+    table = pd.DataFrame({f"{L} m": [v.mean(), _sd(v)] for L, v in sorted(size_rate.items())},
+                         index=["success rate mean (%)", "s.d. (%)"])
+    return Result(fig, values, extras={"success_by_size": table, "runs": runs})
 
 
 def random_runs(seeds: Sequence[int] | None = None) -> list[dict[str, Any]]:
-    n = config.pick(quick=300, full=1000)
+    n = SETTINGS.current.random_episodes
     return learning_runs(CFG_5_14, "sofql", seeds, checkpoints=(n,), keep=(n,))
 
 
@@ -366,26 +539,38 @@ def draw_footsteps(ax, steps: list[dict[str, Any]], cfg: StepOverConfig, title: 
     ax.set_xlim(-0.1, cfg.d0 + cfg.obstacle_length + 0.2)
 
 
-@register("fig5.14", kind="figure", chapter=5, title="Footstep planning with random obstacle velocity (0.12 m/s + U[0, 0.35])")
-def fig5_14(seeds=None, runs: list[dict[str, Any]] | None = None) -> Figure:
+@register("fig5.14", kind="figure", chapter=5, title="Footstep planning with random obstacle speed (0.12 m/s + U[0, 0.35])")
+def fig5_14(seeds=None, runs: list[dict[str, Any]] | None = None) -> Result:
     runs = random_runs(seeds) if runs is None else runs
+    seeds = _run_seeds(runs)
     planner = runs[0]["planner"]
-    rates = [r["curve"]["success rate"].iloc[-1] for r in runs]
+    rates = _last_rates(runs)
     fig, axes = plotting.subplots(1, 3, figsize=(13, 3.6))
     for ax, ep_seed in zip(axes, (1, 2, 3)):
         steps = rollout(planner, seed=ep_seed)
         draw_footsteps(ax, steps, CFG_5_14, f"episode seed {ep_seed}: {len(steps)} steps, {steps[-1]['outcome']}")
     fig.suptitle(f"Obstacle 0.13 m, speed redrawn each step; greedy success over 1000 episodes: "
-                 f"{100 * np.mean(rates):.1f} ± {100 * np.std(rates, ddof=1) if len(rates) > 1 else 0:.1f} % "
-                 f"({len(rates)} seeds)", fontsize=10)
-    return plotting.stamp(fig, seeds=[int(r["curve"]["seed"].iloc[0]) for r in runs])
+                 f"{np.mean(rates):.1f} ± {_sd(rates):.1f} % ({len(rates)} seeds)", fontsize=10)
+    plotting.stamp(fig, seeds=list(seeds))
+
+    st14 = table_statistics(runs, CFG_5_14, None, n_episodes=SETTINGS.current.statistics_episodes)
+    ok = st14[st14.success]
+    share = float(ok["shorter before crossing"].mean()) if len(ok) else float("nan")
+    values = [Value("fig5.14.success", float(rates.mean()), spread=_sd(rates), seeds=seeds,
+                    detail="greedy success over 1000 episodes with speeds redrawn at every step"),
+              Value("fig5.14.shorter_before_crossing", bool(share > 0.5), seeds=seeds,
+                    detail=f"in {100 * share:.0f} % of {len(ok)} successful greedy episodes the step before the "
+                           "crossing is shorter than the mean earlier step")]
+    return Result(fig, values, extras={"summary": f"success {rates.mean():.1f} ± {_sd(rates):.1f} %; shorter step "
+                                                  f"before crossing in {100 * share:.0f} % of successes"})
 
 
 # ============================================================================ tables 5.1 / 5.2
 
 def table_runs(cfg: StepOverConfig, seeds: Sequence[int] | None = None) -> list[dict[str, Any]]:
-    n = config.pick(quick=300, full=1000)
-    return learning_runs(cfg, "sofql", seeds, checkpoints=(n,), keep=(n,))
+    S = SETTINGS.current
+    return learning_runs(cfg, "sofql", _seeds(seeds, S.table_seeds), checkpoints=(S.table_episodes,),
+                         keep=(S.table_episodes,))
 
 
 def step_table(steps: list[dict[str, Any]]) -> pd.DataFrame:
@@ -423,21 +608,79 @@ def table_statistics(runs: list[dict[str, Any]], cfg: StepOverConfig, velocity: 
     return pd.DataFrame(rows)
 
 
+@lru_cache(maxsize=4)
+def table_settings_statistics(seeds: tuple[int, ...] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Greedy test statistics of the Table 5.1 setting (its own speed law) and of the Table 5.2 setting
+    (constant speeds drawn from the (0, 0.3) m/s test set), over the table planners (cached)."""
+    n_ep = SETTINGS.current.statistics_episodes
+    st1 = table_statistics(table_runs(CFG_TAB_5_1, seeds), CFG_TAB_5_1, None, n_episodes=n_ep)
+    st2 = table_statistics(table_runs(CFG_TAB_5_2, seeds), CFG_TAB_5_2, test_velocities(n_ep))
+    return st1, st2
+
+
+def table_summary(st1: pd.DataFrame, st2: pd.DataFrame) -> pd.DataFrame:
+    return pd.DataFrame({
+        name: {"greedy success (%)": 100 * st.success.mean(),
+               "steps (mean of successes)": st.loc[st.success, "steps"].mean(),
+               "steps (s.d.)": st.loc[st.success, "steps"].std(ddof=1),
+               "only the last step raised (%)": 100 * st.loc[st.success, "only last raised"].mean(),
+               "no step raised (%)": 100 * st.loc[st.success, "none raised"].mean()}
+        for name, st in (("Table 5.1 setting", st1), ("Table 5.2 setting", st2))})
+
+
+def _cell_values(tid: str, tab: pd.DataFrame, n_cols: int) -> list[Value]:
+    """The printed cells of a sample-episode table: not reproducible (ours shown beside them)."""
+    out = []
+    for k in range(1, n_cols + 1):
+        for row, key in (("Max Height (m)", "h"), ("Time step (s)", "T"), ("Length step (m)", "L")):
+            ours = float(tab.loc[row, k]) if k in tab.columns else None
+            out.append(Value(f"{tid}.{key}{k}", ours, verdict=repro.MISSING,
+                             reason="single sample episode; speed sequence, obstacle height/size and seed not given"
+                                    + ("" if ours is not None else f"; our episode has {tab.shape[1]} steps")))
+    return out
+
+
+def _n_steps(rid: str, st: pd.DataFrame, seeds: tuple[int, ...]) -> Value:
+    s = st.loc[st.success, "steps"]
+    return Value(rid, float(s.mean()), spread=_sd(s), seeds=seeds, detail=f"{len(s)} successful greedy episodes")
+
+
 @register("tab5.1", kind="table", chapter=5, title="Max height, step duration and step length, random obstacle velocity, d0 = 2.0 m")
-def tab5_1(seeds=None, runs: list[dict[str, Any]] | None = None) -> pd.DataFrame:
+def tab5_1(seeds=None, runs: list[dict[str, Any]] | None = None) -> Result:
+    seeds = _seeds(seeds, SETTINGS.current.table_seeds)
     runs = table_runs(CFG_TAB_5_1, seeds) if runs is None else runs
     for e in range(50):  # first successful greedy episode of seed 0 (episode seeds fixed)
         steps = rollout(runs[0]["planner"], seed=TEST_SEED + e)
         if steps[-1]["success"]:
             break
-    return step_table(steps).round(3)
+    tab = step_table(steps).round(3)
+    st1, st2 = table_settings_statistics(seeds)
+    only_last = float(st1.loc[st1.success, "only last raised"].mean())
+    values = [_n_steps("tab5.1.n_steps", st1, seeds),
+              Value("tab5.1.only_last_raised", bool(only_last > 0.5), seeds=seeds,
+                    detail=f"only the crossing step raises the height in {100 * only_last:.0f} % of successful "
+                           "episodes"),
+              *_cell_values("tab5.1", tab, 6)]
+    return Result(tab, values, extras={"summary": table_summary(st1, st2)})
 
 
 @register("tab5.2", kind="table", chapter=5, title="Max height, step duration and step length, constant obstacle velocity, d0 = 1.0 m")
-def tab5_2(seeds=None, runs: list[dict[str, Any]] | None = None) -> pd.DataFrame:
+def tab5_2(seeds=None, runs: list[dict[str, Any]] | None = None) -> Result:
+    seeds = _seeds(seeds, SETTINGS.current.table_seeds)
     runs = table_runs(CFG_TAB_5_2, seeds) if runs is None else runs
     steps = rollout(runs[0]["planner"], velocity=TAB_5_2_SPEED, seed=TEST_SEED)
-    return step_table(steps).round(3)
+    tab = step_table(steps).round(3)
+    st1, st2 = table_settings_statistics(seeds)
+    n1, n2 = st1.loc[st1.success, "steps"].mean(), st2.loc[st2.success, "steps"].mean()
+    none_raised = float(st2.loc[st2.success, "none raised"].mean())
+    values = [_n_steps("tab5.2.n_steps", st2, seeds),
+              Value("tab5.2.fewer_steps", bool(n2 < n1), seeds=seeds,
+                    detail=f"{n2:.2f} steps from 1.0 m vs {n1:.2f} from 2.0 m"),
+              Value("tab5.2.height_not_raised", bool(none_raised > 0.5), seeds=seeds,
+                    detail=f"with a 0.1 m obstacle, no step raises the height in {100 * none_raised:.0f} % of "
+                           "successes (the arc must clear the obstacle)"),
+              *_cell_values("tab5.2", tab, 3)]
+    return Result(tab, values, extras={"summary": table_summary(st1, st2)})
 
 
 # ============================================================================ exhaustive search
@@ -461,7 +704,7 @@ def max_speed_table(sizes: Sequence[float] | None = None, speeds: np.ndarray | N
 
 
 @register("fig5.x_max_speed", kind="figure", chapter=5, title="Largest obstacle speed that admits a solution vs obstacle size (exhaustive search)")
-def fig5_x_max_speed(seeds=None, table: pd.DataFrame | None = None) -> Figure:
+def fig5_x_max_speed(seeds=None, table: pd.DataFrame | None = None) -> Result:
     t = max_speed_table() if table is None else table
     fig, ax = plotting.subplots(figsize=(6.4, 3.6))
     x = t["obstacle size (m)"]
@@ -471,13 +714,28 @@ def fig5_x_max_speed(seeds=None, table: pd.DataFrame | None = None) -> Figure:
     ax.set_ylabel("obstacle speed (m/s)")
     ax.set_title("five step lengths 0.1…0.5 m, T = 1 s, d0 = 2 m", fontsize=9)
     ax.legend(fontsize=8)
-    return plotting.stamp(fig)
+    plotting.stamp(fig)
+    v_thr = float(t.loc[np.isclose(t["obstacle size (m)"], 0.2), "every speed solvable up to (m/s)"].iloc[0])
+    values = [Value("fig5.12.v_threshold", v_thr,
+                    detail="obstacle 0.2 m, d0 = 2 m, five lengths 0.1…0.5 m, T = 1 s, speed grid 0.005 m/s"),
+              Value("fig5.12.threshold_exists", bool(np.isfinite(v_thr)),
+                    detail=f"every speed up to {v_thr:.3f} m/s is solvable and some faster ones are not "
+                           "(exhaustive search)")]
+    return Result(fig, values, extras={"table": t})
 
 
 @register("fig5.x_learners", kind="figure", chapter=5, title="Tabular Q vs FQL vs SOFQL on the step-over task: success vs episodes and wall time")
-def fig5_x_learners(seeds=None, curve: pd.DataFrame | None = None) -> Figure:
+def fig5_x_learners(seeds=None, curve: pd.DataFrame | None = None) -> Result:
+    """The three learners on the Fig 5.12 task (same seeds), and SOFQL under the other reading of P_ε.
+
+    Claims are judged on the mean number of episodes until the greedy success first reaches
+    ``SUCCESS_THRESHOLD`` (fixed before the runs); a seed that never reaches it counts as the last
+    checkpoint + one interval."""
+    S = SETTINGS.current
+    seeds = _seeds(seeds, S.stepover_seeds)
     if curve is None:
-        curve = pd.concat([curves(learning_runs(CFG_5_12, lrn, seeds)) for lrn in ("tabular", "fql", "sofql")])
+        curve = pd.concat([curves(learning_runs(CFG_5_12, "tabular", seeds)), curves(learning_runs(CFG_5_12, "fql", seeds)),
+                           curves(learning_runs(CFG_5_12, "sofql", seeds, keep=panel_episodes()))], ignore_index=True)
     fig, axes = plotting.subplots(1, 2, figsize=(10, 3.5), sharey=True)
     names = {"tabular": "Q", "fql": "FQL", "sofql": "SOFQL"}
     for lrn, sub in curve.groupby("learner"):
@@ -495,4 +753,40 @@ def fig5_x_learners(seeds=None, curve: pd.DataFrame | None = None) -> Figure:
     axes[1].set_xlabel("training wall time (s)")
     axes[0].set_ylabel("greedy success rate (%)")
     axes[0].legend()
-    return plotting.stamp(fig, seeds=sorted(curve["seed"].unique().tolist()))
+    seeds = tuple(sorted(int(x) for x in curve["seed"].unique()))
+    plotting.stamp(fig, seeds=list(seeds))
+
+    thr = episodes_to_threshold(curve)
+    summary = thr.groupby("learner").agg(**{
+        "seeds reaching 80 %": ("episodes to threshold", lambda s: int(s.notna().sum())),
+        "episodes to 80 % (mean)": ("episodes to threshold", "mean"),
+        "wall time to 80 % (s, mean)": ("wall time to threshold (s)", "mean"),
+        "final success (mean)": ("final success rate", "mean"),
+        "final success (s.d.)": ("final success rate", "std")})
+    beyond = int(curve["episodes"].max()) + S.checkpoint_every
+
+    def _ep(lrn: str) -> np.ndarray:
+        return thr.loc[thr.learner == lrn, "episodes to threshold"].fillna(beyond).to_numpy()
+
+    e_tab, e_fql, e_so = _ep("tabular"), _ep("fql"), _ep("sofql")
+    so_final = curve[curve.learner == "sofql"].sort_values("episodes").groupby("seed")["success rate"].last()
+    eps01 = 100 * so_final.to_numpy()
+    alt = learning_runs(CFG_5_12, "sofql", seeds[:S.alt_epsilon_seeds], checkpoints=(default_checkpoints()[-1],),
+                        epsilon=0.9)
+    eps09 = _last_rates(alt)
+    values = [
+        Value("sec5.9.fewer_iterations", bool(e_so.mean() < e_tab.mean()), seeds=seeds,
+              detail=f"episodes to 80 % greedy success: SOFQL {e_so.mean():.0f}, tabular Q {e_tab.mean():.0f}, "
+                     f"FQL {e_fql.mean():.0f} (unreached counted as last checkpoint + {S.checkpoint_every})"),
+        Value("sec5.9.sofql_vs_fql", bool(e_so.mean() < e_fql.mean()), seeds=seeds,
+              detail=f"SOFQL {e_so.mean():.0f} vs FQL {e_fql.mean():.0f} episodes to 80 %"),
+        Value("sec5.9.random_exploration_privileged", False, seeds=seeds,
+              detail=f"under the ε-greedy reading P_ε = 0.1 favours exploitation; final success ε = 0.1: "
+                     f"{eps01.mean():.1f} %, ε = 0.9: {eps09.mean():.1f} %"),
+    ]
+    order = sorted(((e_tab.mean(), "tabular Q"), (e_fql.mean(), "FQL"), (e_so.mean(), "SOFQL")))
+    ranking = ("ranking by mean episodes to 80 % greedy success (fewest first): "
+               + " < ".join(f"{name} ({val:.0f})" for val, name in order))
+    return Result(fig, values, extras={"summary": summary, "ranking": ranking,
+                                       "epsilon": f"final success: ε = 0.1 reading {eps01.mean():.1f} %, "
+                                                  f"ε = 0.9 reading {eps09.mean():.1f} %"})

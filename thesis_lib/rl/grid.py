@@ -41,8 +41,6 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
-from thesis_lib import config
-
 OBSTACLE_CHARS = frozenset("xX#\u0445")
 FREE_CHARS = frozenset(". ")
 START_CHARS = frozenset("IS")
@@ -298,8 +296,10 @@ class GridWorld(gym.Env):
         return "\n".join(rows)
 
 
-def load_fig5_4(path: Path | None = None, **kwargs: Any) -> GridWorld:
-    """The Fig 5.4 map from ``data/grid_fig5_4.txt`` (the stray '8' at (2, 9) is stored as an obstacle)."""
-    if path is None:
-        path = config.DATA_DIR / "grid_fig5_4.txt"
-    return GridWorld.from_text(Path(path), **kwargs)
+def load_fig5_4(path: str | Path, **kwargs: Any) -> GridWorld:
+    """The Fig 5.4 map from ``path`` (the project keeps it in ``data/grid_fig5_4.txt``, where the stray '8' at
+    (2, 9) is stored as an obstacle; the experiments pass that path)."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"path must name the Fig 5.4 map file, got {str(path)!r} (not a file)")
+    return GridWorld.from_text(path, **kwargs)
