@@ -1,22 +1,49 @@
 """Chapter 3, §3.3: the Q-learning transition rule (eq 3.4) and Watkins's Q(λ) (Fig 3.5).
 
-The notebook ``book/ch03_q_lambda.ipynb`` calls these functions.
+The notebook ``book/ch03_q_lambda.ipynb`` runs the registered experiments; they also judge the section's
+two registry rows (``eq3.4.fixed_point``, ``sec3.3.q_lambda_efficiency``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
-from matplotlib.figure import Figure
+import sympy as sp
+from scipy import stats
 
 from thesis_lib import config, plotting
-from thesis_lib.experiments import register
+from thesis_lib.experiments import Result, Value, register
+from thesis_lib.parallel import map_seeds
 from thesis_lib.rl.grid import GridWorld, load_fig5_4
 from thesis_lib.rl.qlearning import watkins_q_lambda
 
 CHAIN = "xxxxxxx\nxI...Gx\nxxxxxxx"  # 5 free cells in a row, goal at the right end
+GRID_MAP = config.DATA_DIR / "grid_fig5_4.txt"
+
+
+@dataclass(frozen=True)
+class Ch03RLSettings:
+    """Run scale of the §3.3 experiments."""
+
+    gamma: float                # discount of the corridor example (eq 3.4)
+    sweeps: int                 # eq 3.4 sweeps over all state-action pairs
+    q_lambda_seeds: int         # seeds per λ (Q(λ) vs one-step Q)
+    q_lambda_episodes: int      # training episodes per seed
+    lambdas: tuple[float, ...]  # trace decays compared (0 = one-step Q-learning)
+    alpha: float
+    epsilon: float
+
+
+SETTINGS = config.Scale(
+    quick=Ch03RLSettings(gamma=0.9, sweeps=30, q_lambda_seeds=4, q_lambda_episodes=80, lambdas=(0.0, 0.8),
+                         alpha=0.5, epsilon=0.1),
+    full=Ch03RLSettings(gamma=0.9, sweeps=30, q_lambda_seeds=12, q_lambda_episodes=200, lambdas=(0.0, 0.8),
+                        alpha=0.5, epsilon=0.1),
+)
 
 
 def chain_world() -> GridWorld:
@@ -57,34 +84,81 @@ def chain_table(Q: np.ndarray, g: GridWorld, gamma: float = 0.9) -> pd.DataFrame
     return pd.DataFrame(rows)
 
 
-def q_lambda_runs(seeds: Sequence[int] | None = None, lams: Sequence[float] = (0.0, 0.8), n_episodes: int | None = None,
-                  alpha: float = 0.5, gamma: float = 0.9, epsilon: float = 0.1) -> pd.DataFrame:
-    """Watkins's Q(λ) on the Fig 5.4 grid for several λ and seeds: per episode, length and greedy-path optimality."""
-    seeds = config.seeds(quick=4, full=12) if seeds is None else list(seeds)
-    n_episodes = config.pick(quick=80, full=200) if n_episodes is None else int(n_episodes)
-    g = load_fig5_4(reward="eq5.11_additive")
+def _q_lambda_seed(seed: int, lams: tuple[float, ...], n_episodes: int, alpha: float, gamma: float,
+                   epsilon: float) -> list[dict]:
+    """Worker: Q(λ) for every λ with one seed; per episode, moves, return and greedy-path optimality."""
+    g = load_fig5_4(GRID_MAP, reward="eq5.11_additive")
     L_star = g.shortest_path_length()
     rows = []
     for lam in lams:
-        for seed in seeds:
-            opt = np.zeros(n_episodes, dtype=bool)
+        opt = np.zeros(n_episodes, dtype=bool)
 
-            def rec(e, Q, opt=opt):
-                p = g.greedy_path(Q)
-                opt[e] = p[-1] == g.goal_xy and len(p) - 1 == L_star
+        def rec(e, Q, opt=opt):
+            p = g.greedy_path(Q)
+            opt[e] = p[-1] == g.goal_xy and len(p) - 1 == L_star
 
-            _, R, L = watkins_q_lambda(g, n_episodes=n_episodes, lam=lam, gamma=gamma, alpha=alpha,
-                                       epsilon=epsilon, seed=seed, on_episode=rec)
-            bad = np.flatnonzero(~opt)
-            conv = (bad[-1] + 2) if bad.size else 1
-            for e in range(n_episodes):
-                rows.append({"λ": lam, "seed": seed, "episode": e + 1, "moves": int(L[e]), "return": float(R[e]),
-                             "greedy optimal": bool(opt[e]), "converged at": int(conv)})
-    return pd.DataFrame(rows)
+        _, R, L = watkins_q_lambda(g, n_episodes=n_episodes, lam=lam, gamma=gamma, alpha=alpha,
+                                   epsilon=epsilon, seed=seed, on_episode=rec)
+        bad = np.flatnonzero(~opt)
+        conv = (bad[-1] + 2) if bad.size else 1
+        for e in range(n_episodes):
+            rows.append({"λ": lam, "seed": seed, "episode": e + 1, "moves": int(L[e]), "return": float(R[e]),
+                         "greedy optimal": bool(opt[e]), "converged at": int(conv)})
+    return rows
+
+
+@lru_cache(maxsize=4)
+def _q_lambda_runs(seeds: tuple[int, ...], lams: tuple[float, ...], n_episodes: int, alpha: float, gamma: float,
+                   epsilon: float) -> pd.DataFrame:
+    per_seed = map_seeds(_q_lambda_seed, seeds, lams, n_episodes, alpha, gamma, epsilon)
+    df = pd.DataFrame([row for rows in per_seed for row in rows])
+    return df.sort_values(["λ", "seed", "episode"], kind="stable").reset_index(drop=True)
+
+
+def q_lambda_runs(seeds: Sequence[int] | None = None, lams: Sequence[float] | None = None,
+                  n_episodes: int | None = None, alpha: float | None = None, gamma: float | None = None,
+                  epsilon: float | None = None) -> pd.DataFrame:
+    """Watkins's Q(λ) on the Fig 5.4 grid for several λ and seeds (seeds in parallel, cached): per episode,
+    length and greedy-path optimality. Defaults from :data:`SETTINGS`."""
+    S = SETTINGS.current
+    seeds = tuple(range(S.q_lambda_seeds)) if seeds is None else tuple(int(x) for x in seeds)
+    lams = S.lambdas if lams is None else tuple(float(x) for x in lams)
+    return _q_lambda_runs(seeds, lams, S.q_lambda_episodes if n_episodes is None else int(n_episodes),
+                          S.alpha if alpha is None else float(alpha), S.gamma if gamma is None else float(gamma),
+                          S.epsilon if epsilon is None else float(epsilon)).copy()
+
+
+@register("tab3.x_transition_rule", kind="table", chapter=3,
+          title="Eq 3.4 applied to a five-cell corridor, against the closed form derived with SymPy")
+def tab3_x_transition_rule(seeds=None) -> Result:
+    """Sweeps of eq 3.4 until the table stops changing; the fixed point is compared with the closed form
+    −(1 − γ^(k−1))/(1 − γ), which SymPy derives here from V_1 = 0, V_k = −1 + γ V_(k−1)."""
+    S = SETTINGS.current
+    chain = chain_world()
+    Q, changes = transition_rule_iterations(chain, gamma=S.gamma, n_iter=S.sweeps)
+    table = chain_table(Q, chain, S.gamma)
+    k, g = sp.symbols("k gamma", positive=True)
+    V = sp.Function("V")
+    sol = sp.rsolve(V(k) + 1 - g * V(k - 1), V(k), {V(1): 0})
+    closed = -(1 - g ** (k - 1)) / (1 - g)
+    sympy_ok = sp.simplify(sol - closed) == 0
+    free = [chain.index(*xy) for xy in chain.free_cells if xy != chain.goal_xy]
+    V_next = np.where(chain.done_table, 0.0, Q.max(axis=1)[chain.next_state])
+    residual = float(np.abs(Q - (chain.reward_table + S.gamma * V_next))[free].max())
+    closed_ok = bool(np.allclose(table["Q(s, right)"], table["closed form (right)"], atol=1e-12))
+    n_sweeps = int(np.count_nonzero(np.array(changes) > 0))
+    value = Value("eq3.4.fixed_point", bool(residual < 1e-10 and closed_ok and sympy_ok),
+                  detail=f"5-cell corridor, γ = {S.gamma}: residual {residual:.1e}, converged in {n_sweeps} sweeps; "
+                         "equals −(1 − γ^(k−1))/(1 − γ) derived with SymPy")
+    return Result(table, [value], extras={"changes": changes, "sympy_solution": sp.simplify(sol),
+                                          "sympy_matches_closed_form": sympy_ok, "residual": residual,
+                                          "matches_closed_form": closed_ok})
 
 
 @register("fig3.x_q_lambda", kind="figure", chapter=3, title="Watkins's Q(λ) vs one-step Q-learning on the Fig 5.4 grid")
-def fig3_x_q_lambda(seeds=None, runs: pd.DataFrame | None = None) -> Figure:
+def fig3_x_q_lambda(seeds=None, runs: pd.DataFrame | None = None) -> Result:
+    """Learning curves; the efficiency claim holds if the largest λ reaches a stable optimal greedy path in
+    fewer episodes than λ = 0 on average, with a Welch t-test at p < 0.05."""
     runs = q_lambda_runs(seeds) if runs is None else runs
     fig, axes = plotting.subplots(1, 2, figsize=(10, 3.5))
     for lam, sub in runs.groupby("λ"):
@@ -98,4 +172,23 @@ def fig3_x_q_lambda(seeds=None, runs: pd.DataFrame | None = None) -> Figure:
     axes[1].set_xlabel("episode")
     axes[1].set_ylabel("seeds with an optimal greedy path (%)")
     axes[0].legend()
-    return plotting.stamp(fig, seeds=sorted(runs["seed"].unique().tolist()))
+    seeds = tuple(sorted(int(x) for x in runs["seed"].unique()))
+    plotting.stamp(fig, seeds=list(seeds))
+
+    conv = runs.groupby(["λ", "seed"])["converged at"].first().unstack(0)
+    moves = runs.groupby(["λ", "seed"])["moves"].sum().unstack(0)
+    summary = pd.DataFrame({"converged at (mean)": conv.mean(), "converged at (s.d.)": conv.std(ddof=1),
+                            "total moves in training (mean)": moves.mean()})
+    values = []
+    lam_hi, lam_0 = max(conv.columns), min(conv.columns)
+    welch = ""
+    if lam_0 == 0.0 and lam_hi > 0:
+        t = stats.ttest_ind(conv[lam_hi], conv[lam_0], equal_var=False)
+        faster = conv[lam_hi].mean() < conv[lam_0].mean()
+        welch = f"Welch t-test, Q(λ={lam_hi:g}) vs one-step Q: t = {t.statistic:.2f}, p = {t.pvalue:.2g}"
+        values.append(Value(
+            "sec3.3.q_lambda_efficiency", bool(faster and t.pvalue < 0.05), seeds=seeds,
+            detail=f"episodes to a stable optimal greedy path: λ={lam_hi:g} {conv[lam_hi].mean():.1f} ± "
+                   f"{conv[lam_hi].std(ddof=1):.1f} vs λ=0 {conv[lam_0].mean():.1f} ± {conv[lam_0].std(ddof=1):.1f} "
+                   f"over {len(seeds)} seeds (p = {t.pvalue:.2g})"))
+    return Result(fig, values, extras={"summary": summary, "welch": welch, "seeds": seeds})
