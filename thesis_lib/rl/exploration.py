@@ -54,8 +54,8 @@ def pseudo_stochastic(q: ArrayLike, P: float, rng: np.random.Generator):
     P = _check_prob("P (probability of the greedy action)", P)
     qa, single = _as_q(q)
     g = np.atleast_1d(greedy(qa, rng))
+    explore = rng.random(qa.shape[0]) >= P  # drawn before the random actions (same stream as pseudo_exhaustive)
     rand = rng.integers(0, qa.shape[1], size=qa.shape[0])
-    explore = rng.random(qa.shape[0]) >= P
     return _out(np.where(explore, rand, g), single)
 
 

@@ -158,7 +158,6 @@ def run_grid_batch(grid, *, n_agents: int, n_episodes: int, max_steps: int = 100
     nc = np.zeros(B, dtype=np.int64)
     clock = 0
     steps = np.zeros(B, dtype=np.int64)
-    p_greedy = 1.0 - epsilon if exploration == "epsilon_greedy" else P
     gopt = np.zeros((B, E), dtype=bool) if track_greedy else None
     L_star = grid.shortest_path_length() if track_greedy else 0
     while True:
@@ -166,23 +165,18 @@ def run_grid_batch(grid, *, n_agents: int, n_episodes: int, max_steps: int = 100
         if act.size == 0:
             break
         sa = s[act]
-        q = Q[act, sa]  # (n, A)
-        # greedy with random tie-breaking
-        best = q == q.max(axis=1, keepdims=True)
-        g = np.argmax(np.where(best, rng.random(q.shape), -1.0), axis=1)
+        q = Q[act, sa]  # (n, A): one row per active agent, so the batch rules of rl/exploration apply as is
         if exploration == "greedy":
-            a = g
+            a = xp.greedy(q, rng)
         elif exploration == "boltzmann":
-            z = np.exp((q - q.max(axis=1, keepdims=True)) / T)
-            cp = np.cumsum(z / z.sum(axis=1, keepdims=True), axis=1)
-            a = np.minimum((cp < rng.random((act.size, 1))).sum(axis=1), A - 1)
+            a = xp.boltzmann(q, T, rng)
+        elif exploration == "pseudo_exhaustive":
+            a = xp.pseudo_exhaustive(q, last[act, sa], P, rng)
+        elif exploration == "epsilon_greedy":
+            a = xp.epsilon_greedy(q, epsilon, rng)
         else:
-            explore = rng.random(act.size) >= p_greedy
-            if exploration == "pseudo_exhaustive":
-                alt = np.argmin(last[act, sa], axis=1)
-            else:
-                alt = rng.integers(0, A, size=act.size)
-            a = np.where(explore, alt, g)
+            a = xp.pseudo_stochastic(q, P, rng)
+        a = np.asarray(a, dtype=np.int64)
         last[act, sa, a] = clock
         clock += 1
         s2 = nxt[sa, a]
