@@ -6,12 +6,14 @@ Examples::
     python -m thesis_lib reproduce --figure 4.7
     python -m thesis_lib reproduce --table 4.3
     python -m thesis_lib reproduce --all          # every figure (PNG+SVG) and table (CSV) in build/reproduced/
+    python -m thesis_lib reproduce --all -j 4     # seed ensembles on 4 worker processes (sets THESIS_JOBS)
     python -m thesis_lib compare --chapter 4
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import sys
 import time
@@ -79,6 +81,16 @@ def cache_guard(cache_dir: Path, stamp_file: Path, current: str | None = None,
     return wiped
 
 
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--jobs must be a positive integer, got {text!r}")
+    return n
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m thesis_lib", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -92,6 +104,8 @@ def main(argv: list[str] | None = None) -> int:
     rep.add_argument("--out", type=Path, default=config.BUILD_DIR / "reproduced")
     rep.add_argument("--record", action=argparse.BooleanOptionalAction, default=True,
                      help="record the registry values each experiment computes (default: on)")
+    rep.add_argument("-j", "--jobs", type=_positive_int, metavar="N",
+                     help="worker processes for seed ensembles (sets THESIS_JOBS; default: THESIS_JOBS or all cores)")
     cmp_ = sub.add_parser("compare", help="print the thesis-vs-reproduced table")
     cmp_.add_argument("--chapter", type=int)
     sub.add_parser("fingerprint", help="print the library/data/lock fingerprint")
@@ -114,7 +128,9 @@ def main(argv: list[str] | None = None) -> int:
             ids = list(load_all())
         else:
             ids = [("fig" + args.figure) if args.figure else ("tab" + args.table)]
-        print(f"mode: {config.MODE}; writing to {args.out}")
+        if args.jobs is not None:
+            os.environ["THESIS_JOBS"] = str(args.jobs)
+        print(f"mode: {config.MODE}; jobs: {config.n_jobs()}; writing to {args.out}")
         return _reproduce(ids, args.out, record=args.record)
     if args.cmd == "compare":
         import pandas as pd

@@ -1,0 +1,75 @@
+"""Seed ensembles give the same results on 1 or 2 worker processes and on a Dask cluster."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import joblib
+import pytest
+
+from thesis_lib import config
+from thesis_lib.experiments import ch03_rl
+from thesis_lib.parallel import map_seeds
+
+# One quick ensemble: Watkins's Q(λ), 4 seeds (quick mode), each seed a separate task.
+ENSEMBLE = "3.x_q_lambda"
+
+
+def _reproduce(build: Path, jobs: int) -> dict:
+    env = {**os.environ, "THESIS_QUICK": "1", "THESIS_BUILD_DIR": str(build), "MPLBACKEND": "Agg"}
+    env.pop("THESIS_JOBS", None)
+    out = subprocess.run([sys.executable, "-m", "thesis_lib", "reproduce", "--figure", ENSEMBLE, "-j", str(jobs),
+                          "--out", str(build / "reproduced")], capture_output=True, text=True, env=env,
+                         cwd=config.ROOT, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert f"jobs: {jobs}" in out.stdout
+    data = json.loads((build / "results" / "quick" / "ch03.json").read_text(encoding="utf-8"))
+    # provenance holds wall times and timestamps; everything else must be identical
+    return {k: {f: v for f, v in row.items() if f != "provenance"} for k, row in data.items()}
+
+
+def test_one_and_two_jobs_give_identical_results_files(tmp_path: Path) -> None:
+    one = _reproduce(tmp_path / "j1", 1)
+    two = _reproduce(tmp_path / "j2", 2)
+    assert one, "the ensemble recorded no registry value"
+    assert "sec3.3.q_lambda_efficiency" in one
+    assert one == two
+
+
+def test_jobs_option_rejects_bad_values(tmp_path: Path) -> None:
+    out = subprocess.run([sys.executable, "-m", "thesis_lib", "reproduce", "--figure", "1.6", "-j", "0",
+                          "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert out.returncode != 0
+    assert "--jobs must be a positive integer" in out.stderr
+
+
+def _task(seed: int) -> list[dict]:
+    return ch03_rl._q_lambda_seed(seed, (0.0, 0.8), 8, 0.5, 0.9, 0.1)
+
+
+def _worker_address(seed: int) -> str:
+    import distributed
+
+    return distributed.get_worker().address  # raises ValueError outside a Dask worker
+
+
+@pytest.mark.dask
+@pytest.mark.parametrize("processes", [False])
+def test_map_seeds_runs_on_a_dask_cluster_through_joblib(processes: bool) -> None:
+    distributed = pytest.importorskip("distributed")
+    seeds = [0, 1, 2]
+    expected = [_task(s) for s in seeds]
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=processes,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        with joblib.parallel_config(backend="dask"):
+            got = map_seeds(_task, seeds, jobs=2)
+            where = map_seeds(_worker_address, seeds, jobs=2)
+        workers = set(client.scheduler_info()["workers"])
+        assert len(workers) == 2
+        assert set(where) <= workers
+    assert cluster.status.name == "closed"
+    assert got == expected
