@@ -1,10 +1,13 @@
 """Chapter 3, §3.1–3.2: the CMAC as an associative memory (Figs 3.3, 3.4, the 12-hypercube example)
-and the Δq / N_l trade-off. The notebook ``book/ch03_cmac_qlearning.ipynb`` calls these functions.
+and the Δq / N_l trade-off. The notebook ``book/ch03_cmac_qlearning.ipynb`` runs the registered
+experiments, which also judge the section's registry rows (``fig3.4.*``, ``sec3.2.*``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -13,7 +16,28 @@ from matplotlib.patches import Rectangle
 
 from thesis_lib import config, plotting
 from thesis_lib.cmac import AlbusCMAC, rmse
-from thesis_lib.experiments import register
+from thesis_lib.experiments import Result, Value, register
+from thesis_lib.parallel import map_seeds
+
+
+@dataclass(frozen=True)
+class Ch03CmacSettings:
+    """Run scale of the Δq / N_l trade-off study."""
+
+    sweep_seeds: int                 # random training sets per (Δq, N_l)
+    quant_steps: tuple[float, ...]   # Δq values (rad)
+    layers: tuple[int, ...]          # N_l values
+    beta: float                      # LMS learning rate (eq 3.2)
+    epochs: int                      # LMS epochs
+    n_train: int                     # training samples
+
+
+SETTINGS = config.Scale(
+    quick=Ch03CmacSettings(sweep_seeds=2, quant_steps=(0.005, 0.01, 0.02, 0.05, 0.1, 0.2), layers=(1, 4, 16, 48),
+                           beta=0.5, epochs=20, n_train=60),
+    full=Ch03CmacSettings(sweep_seeds=5, quant_steps=(0.005, 0.01, 0.02, 0.05, 0.1, 0.2), layers=(1, 4, 16, 48),
+                          beta=0.5, epochs=20, n_train=60),
+)
 
 #: The thesis's hypercube list (§3.2.1) in its printed order.
 HYPERCUBES_12 = ["Aa", "Ab", "Ba", "Bb", "Cc", "Cd", "Dc", "Dd", "Ee", "Ef", "Fe", "Ff"]
@@ -57,6 +81,39 @@ def example_table(cmac: AlbusCMAC | None = None) -> pd.DataFrame:
             rows.append({"(v1, v2)": f"({v1}, {v2})", "hypercubes": " ".join(sorted(names)),
                          "selection vector": "".join(map(str, vec)), "ones": int(vec.sum())})
     return pd.DataFrame(rows)
+
+
+@register("tab3.x_selection_vector", kind="table", chapter=3,
+          title="Selection vector of the 12-hypercube example for (v1, v2) = (1, 1): printed vs computed")
+def tab3_x_selection_vector(seeds=None, state=(1, 1)) -> Result:
+    cmac = goodwin_cmac()
+    names, vec = selection_vector(cmac, state)
+    ex = pd.DataFrame({"hypercube": HYPERCUBES_12, "printed (11 entries)": PRINTED_VECTOR + ["—"],
+                       "computed": vec}).set_index("hypercube").T
+    values = [Value("fig3.4.active_hypercubes", sorted(names) == ["Aa", "Dd", "Ee"],
+                    detail=f"computed active set {sorted(names)} (layer letters chosen as explained above)"),
+              Value("fig3.4.vector_entries", len(vec), detail="length of the computed selection vector"),
+              Value("fig3.4.vector_ones", int(vec.sum()), detail="ones in the computed selection vector")]
+    return Result(ex, values, extras={"active": sorted(names), "cmac": cmac})
+
+
+@register("tab3.x_association", kind="table", chapter=3,
+          title="Every input activates exactly N_l cells (the 16 states of the example and the Table 4.1 CMACs)")
+def tab3_x_association(seeds=None) -> Result:
+    from thesis_lib.experiments.ch04_cmac import TABLE41  # the two Table 4.1 CMACs
+
+    cmac = goodwin_cmac()
+    states = example_table(cmac)
+    checks = {"two-input example, 16 states": bool((states["ones"] == 3).all())}
+    for name, spec in TABLE41.items():
+        m = AlbusCMAC(spec["quant_step"], spec["n_layers"], spec["low"], spec["high"], dims=spec["dims"])
+        g = np.linspace(spec["low"], spec["high"], 2001 if spec["dims"] == 1 else 141)
+        X = g[:, None] if spec["dims"] == 1 else np.stack([a.ravel() for a in np.meshgrid(g, g)], axis=1)
+        ids = m.active_cells(X)
+        checks[f"{name}: {len(X)} inputs"] = bool(all(len(set(r)) == spec["n_layers"] for r in ids.tolist()))
+    value = Value("sec3.2.association_active", all(checks.values()),
+                  detail="; ".join(f"{k}: {v}" for k, v in checks.items()))
+    return Result(states, [value], extras={"checks": pd.Series(checks, name="exactly N_l active cells")})
 
 
 @register("fig3.3", kind="figure", chapter=3, title="Block division of a two-input CMAC (3 layers, 12 hypercubes)")
@@ -164,22 +221,45 @@ def explorer_figure(quant_step: float = 0.05, n_layers: int = 8, beta: float = 0
     return fig
 
 
-def tradeoff_sweep(quant_steps: Sequence[float], layers: Sequence[int], seeds: Sequence[int],
-                   beta: float = 0.5, epochs: int = 20) -> pd.DataFrame:
+def _tradeoff_seed(seed: int, quant_steps: tuple[float, ...], layers: tuple[int, ...], beta: float, epochs: int,
+                   n_train: int) -> list[dict]:
+    """Worker: every (Δq, N_l) of the sweep on the training set of one seed."""
     recs = []
     for q in quant_steps:
         for nl in layers:
-            for s in seeds:
-                _, _, _, st = fit_once(q, nl, beta, epochs, seed=s)
-                recs.append({"Δq": q, "N_l": nl, "seed": s, **st})
-    return pd.DataFrame(recs)
+            _, _, _, st = fit_once(q, nl, beta, epochs, n_train=n_train, seed=seed)
+            recs.append({"Δq": q, "N_l": nl, "seed": seed, **st})
+    return recs
+
+
+@lru_cache(maxsize=4)
+def _tradeoff_sweep(quant_steps: tuple[float, ...], layers: tuple[int, ...], seeds: tuple[int, ...], beta: float,
+                    epochs: int, n_train: int) -> pd.DataFrame:
+    per_seed = map_seeds(_tradeoff_seed, seeds, quant_steps, layers, beta, epochs, n_train)
+    df = pd.DataFrame([r for rows in per_seed for r in rows])
+    return df.sort_values(["Δq", "N_l", "seed"], kind="stable").reset_index(drop=True)
+
+
+def tradeoff_sweep(quant_steps: Sequence[float] | None = None, layers: Sequence[int] | None = None,
+                   seeds: Sequence[int] | None = None, beta: float | None = None,
+                   epochs: int | None = None) -> pd.DataFrame:
+    """Test RMSE, memory and generalisation width over a (Δq, N_l) grid, seeds in parallel (cached)."""
+    S = SETTINGS.current
+    return _tradeoff_sweep(tuple(S.quant_steps if quant_steps is None else quant_steps),
+                           tuple(S.layers if layers is None else layers),
+                           tuple(range(S.sweep_seeds)) if seeds is None else tuple(int(x) for x in seeds),
+                           S.beta if beta is None else float(beta), S.epochs if epochs is None else int(epochs),
+                           S.n_train).copy()
 
 
 @register("fig3.x_tradeoff", kind="figure", chapter=3, title="How Δq and N_l trade accuracy, memory and generalisation")
-def fig3_x_tradeoff(seeds=None, sweep: pd.DataFrame | None = None) -> Figure:
-    seeds = config.seeds(quick=2, full=5) if seeds is None else list(seeds)
+def fig3_x_tradeoff(seeds=None, sweep: pd.DataFrame | None = None) -> Result:
+    """The sweep, and the §3.2 claim that memory size and quality must be traded: it holds if the most
+    accurate setting (median test RMSE over seeds) is not the largest table and beats every largest table."""
+    S = SETTINGS.current
     if sweep is None:
-        sweep = tradeoff_sweep(QUANT_STEPS, LAYERS, seeds)
+        sweep = tradeoff_sweep(seeds=seeds)
+    seeds = tuple(sorted(int(x) for x in sweep["seed"].unique()))
     med = sweep.groupby(["Δq", "N_l"]).median(numeric_only=True).reset_index()
     fig, axes = plotting.subplots(1, 3, figsize=(12, 3.6))
     cmap = plotting.plt.get_cmap("viridis")
@@ -195,11 +275,21 @@ def fig3_x_tradeoff(seeds=None, sweep: pd.DataFrame | None = None) -> Figure:
     axes[1].set(xscale="log", yscale="log", xlabel="quantisation step Δq (rad)", ylabel="cells allocated",
                 title="memory (1-D)")
     axes[2].set(xscale="log", yscale="log", xlabel="generalisation width S_c = Δq·N_l (rad)",
-                ylabel="test RMSE (-)", title="generalisation from 60 samples")
+                ylabel="test RMSE (-)", title=f"generalisation from {S.n_train} samples")
     axes[0].legend(fontsize=8)
-    plotting.stamp(fig, seeds=seeds, extra="median over seeds; β=0.5, 20 LMS epochs")
-    return fig
+    plotting.stamp(fig, seeds=list(seeds), extra=f"median over seeds; β={S.beta:g}, {S.epochs} LMS epochs")
+
+    best = med.loc[med["test RMSE"].idxmin()]
+    largest = med[med["cells allocated"] == med["cells allocated"].max()]["test RMSE"].min()
+    holds = bool(best["cells allocated"] < med["cells allocated"].max() and best["test RMSE"] < largest)
+    value = Value("sec3.2.memory_quality_compromise", holds,
+                  detail=(f"best of the sweep uses {int(best['cells allocated'])} cells (test RMSE "
+                          f"{best['test RMSE']:.3f}); the largest tables reach only {largest:.3f} from "
+                          f"{S.n_train} samples"))
+    summary = (f"most accurate: Δq={best['Δq']}, N_l={int(best['N_l'])} ({int(best['cells allocated'])} cells, "
+               f"test RMSE {best['test RMSE']:.3f}); largest table: {int(med['cells allocated'].max())} cells, "
+               f"best test RMSE {largest:.3f}")
+    rmse_table = sweep.groupby(["Δq", "N_l"])["test RMSE"].median().unstack("N_l")
+    return Result(fig, [value], extras={"rmse_table": rmse_table, "summary": summary, "seeds": seeds})
 
 
-QUANT_STEPS = [0.005, 0.01, 0.02, 0.05, 0.1, 0.2]
-LAYERS = [1, 4, 16, 48]
