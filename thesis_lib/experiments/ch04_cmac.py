@@ -4,7 +4,8 @@ error, learning-rate range). The notebook ``book/ch04_fuzzy_cmac_hcfcmac.ipynb``
 Choices where the thesis is silent (also stated in the notebook and the errata file):
 
 * SIN (eq 4.35) is trained on [0, 2π]; the printed domain [0, 1] cannot give N_c = 434.
-* "Totally trained" (§4.4): the vectorised epoch-averaged rule for ``TABLE41_EPOCHS`` epochs, β = 1.
+* "Totally trained" (§4.4): the vectorised epoch-averaged rule for ``SETTINGS.current.table41_epochs``
+  epochs, β = 1.
 * E_square (4.37) is evaluated on the 100 training samples (as the sum in 4.37 runs over them) and, in
   addition, on 1000 fresh test points (generalisation).
 * §4.5: 200 uniformly random training samples (1-D) / 400 (2-D), 20 online iterations (one pass over
@@ -16,6 +17,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -23,9 +25,52 @@ from matplotlib.figure import Figure
 
 from thesis_lib import config, plotting
 from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FuzzyCMAC, cluster_1d, e_square, memory_size, rmse, tae
-from thesis_lib.experiments import register
+from thesis_lib.experiments import Result, Value, register
+from thesis_lib.parallel import map_seeds
 
 TWO_PI = 2 * np.pi
+
+#: Full size lists of the memory sweep (size parameter per model: CMAC cells, FCMAC/HCFCMAC cells per dimension).
+SIZES_1D = {"CMAC": [12, 20, 30, 45, 70, 100, 150], "FCMAC": [4, 6, 8, 11, 15, 20, 28],
+            "HCFCMAC": [4, 6, 8, 11, 15, 20, 28], "HC-uniform": [4, 6, 8, 11, 15, 20, 28]}
+LR_GRID = [0.05, 0.2, 0.5, 1.0, 1.5, 1.9, 2.1, 2.5, 3.0, 4.0]
+
+
+@dataclass(frozen=True)
+class Ch04CmacSettings:
+    """Run scale of the §4.4–4.5 experiments (the notebook prints both modes side by side)."""
+
+    table41_seeds: int                # random training sets, Table 4.1 / Figs 4.5-4.6
+    table41_epochs: int               # "totally trained": epochs of the epoch-averaged rule
+    compare_seeds: int                # seeds of the CMAC / FCMAC / HCFCMAC comparison, Figs 4.7-4.10
+    memory_seeds: int                 # seeds of the memory sweep
+    memory_sizes: tuple[tuple[str, tuple[int, ...]], ...]  # (model, sizes) of the memory sweep
+    lr_seeds: int                     # seeds of the learning-rate sweeps
+    lr_grid: tuple[float, ...]        # weight learning rates swept
+    rf_rates: tuple[float, ...]       # receptive-field learning rates swept
+
+
+def _sizes(every: int, start: int = 0) -> tuple[tuple[str, tuple[int, ...]], ...]:
+    return tuple((k, tuple(v[start::every])) for k, v in SIZES_1D.items())
+
+
+SETTINGS = config.Scale(
+    quick=Ch04CmacSettings(table41_seeds=3, table41_epochs=150, compare_seeds=3, memory_seeds=2,
+                           memory_sizes=_sizes(2, 1), lr_seeds=2, lr_grid=(0.2, 1.0, 1.9, 2.5, 4.0),
+                           rf_rates=(0.0, 0.05, 0.5)),
+    full=Ch04CmacSettings(table41_seeds=10, table41_epochs=400, compare_seeds=10, memory_seeds=10,
+                          memory_sizes=_sizes(1), lr_seeds=5, lr_grid=tuple(LR_GRID),
+                          rf_rates=(0.0, 0.01, 0.05, 0.2, 0.5, 1.0)),
+)
+
+
+def _seed_list(seeds: Sequence[int] | None, n: int) -> tuple[int, ...]:
+    return tuple(range(n)) if seeds is None else tuple(int(x) for x in seeds)
+
+
+def _sd(x) -> float:
+    x = np.asarray(x, dtype=float)
+    return float(x.std(ddof=1)) if x.size > 1 else 0.0
 
 
 # ---------------------------------------------------------------------------------------------
@@ -53,49 +98,62 @@ TABLE41 = {
     "SIN": dict(quant_step=0.0148, n_layers=15, low=0.0, high=TWO_PI, dims=1, f=lambda X: np.sin(X[:, 0])),
     "FSIN": dict(quant_step=0.00247, n_layers=41, low=0.0, high=1.0, dims=2, f=fsin),
 }
-TABLE41_EPOCHS = config.pick(quick=150, full=400)
 
 
 # ---------------------------------------------------------------------------------------------
 # Table 4.1, Figs 4.5 / 4.6
 # ---------------------------------------------------------------------------------------------
-def run_table41(seeds: Sequence[int], n_train: int = 100, epochs: int | None = None, lr: float = 1.0,
+def _table41_seed(seed: int, n_train: int, epochs: int, lr: float, n_test: int):
+    """Worker: both Table 4.1 CMACs on the training set of one seed; (rows, {(function, seed): model...})."""
+    rows, models = [], {}
+    for name, spec in TABLE41.items():
+        f = spec["f"]
+        rng = np.random.default_rng(seed)
+        X = rng.uniform(spec["low"], spec["high"], (n_train, spec["dims"]))
+        y = f(X)
+        Xt = rng.uniform(spec["low"], spec["high"], (n_test, spec["dims"]))
+        yt = f(Xt)
+        m = AlbusCMAC(spec["quant_step"], spec["n_layers"], spec["low"], spec["high"], dims=spec["dims"])
+        curve: list[float] = []
+        every = max(1, epochs // 50)
+
+        def cb(ep, model, X=X, y=y, curve=curve, every=every):
+            if ep % every == 0 or ep == epochs - 1:
+                curve.append((ep + 1, e_square(y, model.predict(X))))
+
+        t0 = time.perf_counter()
+        m.fit(X, y, epochs=epochs, lr=lr, callback=cb)
+        dt = time.perf_counter() - t0
+        rows.append(dict(function=name, seed=seed, E_square_train=100 * e_square(y, m.predict(X)),
+                         E_square_test=100 * e_square(yt, m.predict(Xt)),
+                         N_c_formula=memory_size(spec["quant_step"], spec["n_layers"], spec["low"],
+                                                 spec["high"], spec["dims"]),
+                         n_virtual=m.n_virtual, n_touched=m.n_touched, seconds=dt))
+        models[(name, seed)] = (m, X, y, curve)
+    return rows, models
+
+
+@lru_cache(maxsize=4)
+def _table41(seeds: tuple[int, ...], n_train: int, epochs: int, lr: float, n_test: int):
+    per_seed = map_seeds(_table41_seed, seeds, n_train, epochs, lr, n_test)
+    # back to the order of a sequential loop: function-major, then seed
+    rows = [per_seed[i][0][j] for j in range(len(TABLE41)) for i in range(len(seeds))]
+    models = {k: v for _, ms in per_seed for k, v in ms.items()}
+    return pd.DataFrame(rows), models
+
+
+def run_table41(seeds: Sequence[int] | None = None, n_train: int = 100, epochs: int | None = None, lr: float = 1.0,
                 n_test: int = 1000, keep_models: bool = False):
-    """Train the two Table 4.1 CMACs on ``n_train`` random samples for every seed.
+    """Train the two Table 4.1 CMACs on ``n_train`` random samples for every seed (seeds in parallel, cached).
 
     Returns a DataFrame (function, seed, E_square_train, E_square_test, N_c_formula, n_virtual,
     n_touched, seconds) and, if ``keep_models``, a dict {(function, seed): (model, X, y, curve)}.
     """
-    epochs = TABLE41_EPOCHS if epochs is None else epochs
-    rows, models = [], {}
-    for name, spec in TABLE41.items():
-        f = spec["f"]
-        for seed in seeds:
-            rng = np.random.default_rng(seed)
-            X = rng.uniform(spec["low"], spec["high"], (n_train, spec["dims"]))
-            y = f(X)
-            Xt = rng.uniform(spec["low"], spec["high"], (n_test, spec["dims"]))
-            yt = f(Xt)
-            m = AlbusCMAC(spec["quant_step"], spec["n_layers"], spec["low"], spec["high"], dims=spec["dims"])
-            curve: list[float] = []
-            every = max(1, epochs // 50)
-
-            def cb(ep, model, X=X, y=y, curve=curve, every=every):
-                if ep % every == 0 or ep == epochs - 1:
-                    curve.append((ep + 1, e_square(y, model.predict(X))))
-
-            t0 = time.perf_counter()
-            m.fit(X, y, epochs=epochs, lr=lr, callback=cb)
-            dt = time.perf_counter() - t0
-            rows.append(dict(function=name, seed=seed, E_square_train=100 * e_square(y, m.predict(X)),
-                             E_square_test=100 * e_square(yt, m.predict(Xt)),
-                             N_c_formula=memory_size(spec["quant_step"], spec["n_layers"], spec["low"],
-                                                     spec["high"], spec["dims"]),
-                             n_virtual=m.n_virtual, n_touched=m.n_touched, seconds=dt))
-            if keep_models:
-                models[(name, seed)] = (m, X, y, curve)
-    df = pd.DataFrame(rows)
-    return (df, models) if keep_models else df
+    S = SETTINGS.current
+    seeds = _seed_list(seeds, S.table41_seeds)
+    epochs = S.table41_epochs if epochs is None else int(epochs)
+    df, models = _table41(seeds, int(n_train), epochs, float(lr), int(n_test))
+    return (df.copy(), models) if keep_models else df.copy()
 
 
 def summarise_table41(df: pd.DataFrame) -> pd.DataFrame:
@@ -118,13 +176,38 @@ def summarise_table41(df: pd.DataFrame) -> pd.DataFrame:
 
 
 @register("tab4.1", kind="table", chapter=4, title="Required memory and E_square, 1-D vs 2-D CMAC")
-def tab4_1(seeds=None) -> pd.DataFrame:
-    seeds = config.seeds(quick=3, full=10) if seeds is None else seeds
-    return summarise_table41(run_table41(seeds))
+def tab4_1(seeds=None) -> Result:
+    """Table 4.1 recomputed; N_c by eqs 4.32-4.34 (round to nearest, SIN as a 1-D count on [0, 2π])."""
+    seeds = _seed_list(seeds, SETTINGS.current.table41_seeds)
+    df = run_table41(seeds)
+    nc_sin = memory_size(0.0148, 15, 0.0, 2 * np.pi, dims=1)
+    nc_fsin = memory_size(0.00247, 41, 0.0, 1.0, dims=2)
+    values = [Value("tab4.1.SIN.N_c", nc_sin, detail="eqs 4.32-4.34, round-to-nearest, 1-D count, domain [0, 2π]"),
+              Value("tab4.1.FSIN.N_c", nc_fsin, detail="eqs 4.32-4.34, round-to-nearest, 2-D count"),
+              Value("tab4.1.memory_ratio", nc_fsin / nc_sin, detail=f"{nc_fsin}/{nc_sin}")]
+    for name in ("SIN", "FSIN"):
+        sub = df[df.function == name]
+        values.append(Value(f"tab4.1.{name}.E_square", float(sub.E_square_train.mean()),
+                            spread=_sd(sub.E_square_train), seeds=seeds,
+                            detail=f"training set; test-set E_square {sub.E_square_test.mean():.2f} ± "
+                                   f"{_sd(sub.E_square_test):.2f} %"))
+    return Result(summarise_table41(df), values, extras={"seeds": seeds})
 
 
-def _fig_sin_fsin(name: str, seeds, results=None) -> Figure:
-    seeds = config.seeds(quick=3, full=10) if seeds is None else list(seeds)
+#: "approximates well" (Figs 4.5/4.6) is judged on the test-set E_square; criterion fixed before the runs.
+APPROX_CRITERION = 5.0  # %
+
+
+def _approximates_well(name: str, df: pd.DataFrame, seeds: tuple[int, ...]) -> Value:
+    sub = df[df.function == name]
+    return Value(f"fig4.{5 if name == 'SIN' else 6}.approximates_well",
+                 bool(sub.E_square_test.mean() < APPROX_CRITERION), seeds=seeds,
+                 detail=f"test-set E_square {sub.E_square_test.mean():.2f} % (criterion < {APPROX_CRITERION:g} %); "
+                        f"training set {sub.E_square_train.mean():.3g} %")
+
+
+def _fig_sin_fsin(name: str, seeds, results=None) -> Result:
+    seeds = list(_seed_list(seeds, SETTINGS.current.table41_seeds))
     df, models = run_table41(seeds, keep_models=True) if results is None else results
     m, X, y, _ = models[(name, seeds[0])]
     if name == "SIN":
@@ -155,17 +238,17 @@ def _fig_sin_fsin(name: str, seeds, results=None) -> Figure:
                label=f"test-set E_square {sub.E_square_test.mean():.2g} %")
     ax.legend()
     plotting.stamp(fig, seeds=seeds)
-    return fig
+    return Result(fig, [_approximates_well(name, df, tuple(seeds))])
 
 
 @register("fig4.5", kind="figure", chapter=4, title="SIN: target, CMAC approximation and E_square")
-def fig4_5(seeds=None, results=None) -> Figure:
+def fig4_5(seeds=None, results=None) -> Result:
     """``results``: the ``(df, models)`` pair of ``run_table41(..., keep_models=True)`` to reuse."""
     return _fig_sin_fsin("SIN", seeds, results)
 
 
 @register("fig4.6", kind="figure", chapter=4, title="FSIN: target, CMAC approximation and E_square")
-def fig4_6(seeds=None, results=None) -> Figure:
+def fig4_6(seeds=None, results=None) -> Result:
     return _fig_sin_fsin("FSIN", seeds, results)
 
 
@@ -201,7 +284,9 @@ def boundaries_near_steep(boundaries: Sequence[np.ndarray], width: float = 0.15)
 
 
 @register("fig4.3", kind="figure", chapter=4, title="Uniform CMAC memory vs hierarchically clustered memory")
-def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_side: int = 41) -> Figure:
+def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_side: int = 41) -> Result:
+    """Uniform vs clustered axes; the §4.3 allocation claim holds if clustering on grid data puts more inner
+    boundaries within ±0.15 of the steep lines than the uniform axes do."""
     seed = 0 if seeds is None else list(seeds)[0]
     g = np.linspace(0, 1, 150)
     G1, G2 = np.meshgrid(g, g, indexing="ij")
@@ -209,10 +294,12 @@ def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_side: int = 41) ->
     fig, axes = plotting.subplots(1, 3, figsize=(13, 4.2))
     uni = np.linspace(0, 1, n_cells + 1)
     panels = [((uni, uni), f"(a) uniform CMAC axes, {n_cells}×{n_cells}")]
+    near = {"uniform": boundaries_near_steep([uni, uni])}
     for design, label in (("grid", f"(b) clustered, {n_side}×{n_side} grid data"),
                           ("random", f"(c) clustered, {n_side**2} random samples")):
         hc = fig4_3_axes(seed, n_cells, phi, n_side, design)
         panels.append(((hc.boundaries[0], hc.boundaries[1]), label))
+        near[f"clustered, {design} data"] = boundaries_near_steep(hc.boundaries)
     for ax, (bnds, title) in zip(axes, panels, strict=True):
         im = ax.pcolormesh(G1, G2, Z, shading="auto", cmap="coolwarm")
         for b in bnds[0]:
@@ -222,7 +309,12 @@ def fig4_3(seeds=None, n_cells: int = 10, phi: float = 0.7, n_side: int = 41) ->
         ax.set(xlabel="x1 (-)", ylabel="x2 (-)", title=title, xlim=(0, 1), ylim=(0, 1))
     fig.colorbar(im, ax=axes, label="target y (-)", shrink=0.9)
     plotting.stamp(fig, seeds=[seed], extra=f"M̂={n_cells} per input, φ1={phi}")
-    return fig
+    n_u, n_g, n_r = near["uniform"], near["clustered, grid data"], near["clustered, random data"]
+    value = Value("sec4.3.allocation", bool(n_g > n_u),
+                  detail=f"boundaries near the steep lines: uniform {n_u}, clustered grid data {n_g}, "
+                         f"clustered random data {n_r} (eq 4.9 degenerates with random multi-D inputs)")
+    alloc = pd.DataFrame({"axes": list(near), "inner boundaries within ±0.15 of the steep lines": list(near.values())})
+    return Result(fig, [value], extras={"allocation": alloc.set_index("axes")})
 
 
 @register("fig4.4", kind="figure", chapter=4, title="Hierarchical clustering of one input dimension, M̂ = 6")
@@ -362,17 +454,23 @@ def train_curve(kind: str, size: int, prob: Problem, seed: int, iterations: int 
     return m, df
 
 
-def compare_models(key: str, seeds: Sequence[int], iterations: int = 20, models=None,
-                   progress: bool = False) -> pd.DataFrame:
-    """Error curves of the models of ``BUDGETS[key]`` on problem ``key`` ("1d" | "2d") for every seed."""
-    prob = PROBLEMS[key]
-    models = list(BUDGETS[key]) if models is None else models
-    jobs = [(k, s) for k in models for s in seeds]
-    if progress:
-        from tqdm.auto import tqdm
-        jobs = tqdm(jobs, desc=f"§4.5 {key}")
-    return pd.concat([train_curve(k, BUDGETS[key][k], prob, s, iterations)[1] for k, s in jobs],
-                     ignore_index=True)
+def _compare_seed(seed: int, key: str, models: tuple[str, ...], iterations: int) -> dict[str, pd.DataFrame]:
+    """Worker: the error curves of every model on the training set of one seed."""
+    return {k: train_curve(k, BUDGETS[key][k], PROBLEMS[key], seed, iterations)[1] for k in models}
+
+
+@lru_cache(maxsize=8)
+def _compare_models(key: str, seeds: tuple[int, ...], iterations: int, models: tuple[str, ...]) -> pd.DataFrame:
+    per_seed = map_seeds(_compare_seed, seeds, key, models, iterations)
+    return pd.concat([per_seed[i][k] for k in models for i in range(len(seeds))], ignore_index=True)
+
+
+def compare_models(key: str, seeds: Sequence[int] | None = None, iterations: int = 20, models=None) -> pd.DataFrame:
+    """Error curves of the models of ``BUDGETS[key]`` on problem ``key`` ("1d" | "2d") for every seed
+    (seeds in parallel, cached per process)."""
+    models = tuple(BUDGETS[key]) if models is None else tuple(models)
+    seeds = _seed_list(seeds, SETTINGS.current.compare_seeds)
+    return _compare_models(key, seeds, int(iterations), models).copy()
 
 
 def budget_table(key: str) -> pd.DataFrame:
@@ -410,36 +508,58 @@ def _curve_fig(df: pd.DataFrame, metric: str, title: str, seeds) -> Figure:
     return fig
 
 
-def _seeds(seeds):
-    return config.seeds(quick=3, full=10) if seeds is None else list(seeds)
+def ranking_claim(df: pd.DataFrame, metric: str) -> tuple[bool, str]:
+    """§4.5 ranking: an HCFCMAC variant has the lowest and the CMAC the highest median final ``metric``."""
+    last = df[df.iteration == df.iteration.max()]
+    med = last.groupby("model")[metric].median()
+    hc = [k for k in med.index if k.startswith("HCFCMAC")]
+    holds = bool(med[hc].min() < med.drop(hc).min() and med["CMAC"] == med.max())
+    return holds, ", ".join(f"{k} {v:.3g}" for k, v in med.sort_values().items())
+
+
+def _rmse_ratio(df: pd.DataFrame) -> float:
+    last = df[df.iteration == df.iteration.max()]
+    med = last.groupby("model").RMSE.median()
+    return float(med["CMAC"] / med["HCFCMAC"])
+
+
+def _comparison(fig_id: str, key: str, metric: str, title: str, seeds, df) -> Result:
+    seeds = _seed_list(seeds, SETTINGS.current.compare_seeds)
+    df = compare_models(key, seeds) if df is None else df
+    fig = _curve_fig(df, metric, title, list(seeds))
+    holds, txt = ranking_claim(df, metric)
+    values = [Value(f"{fig_id}.ranking", holds, seeds=seeds, detail=f"median final {metric}: {txt}")]
+    first = df[df.iteration == 1].groupby("model").TAE.median().sort_values()
+    extras = {"ranking": ranking_summary(df), "seeds": seeds,
+              "claim": f"{fig_id} ({key.upper()} {metric}): claim holds = {holds}; median final {metric}: {txt}",
+              "first_iteration": "median TAE after the first iteration: "
+                                 + ", ".join(f"{k} {v:.3g}" for k, v in first.items())}
+    if fig_id == "fig4.10":
+        r1, r2 = _rmse_ratio(compare_models("1d", seeds)), _rmse_ratio(df)
+        values.append(Value("fig4.10.gap_widens", bool(r2 > r1), seeds=seeds,
+                            detail=f"median final RMSE ratio CMAC/HCFCMAC: 1-D {r1:.2f}, 2-D {r2:.2f}"))
+        extras["ratio"] = f"CMAC/HCFCMAC final RMSE ratio: 1-D {r1:.2f}, 2-D {r2:.2f}"
+    return Result(fig, values, extras=extras)
 
 
 @register("fig4.7", kind="figure", chapter=4, title="1-D total absolute error per iteration")
-def fig4_7(seeds=None, df: pd.DataFrame | None = None) -> Figure:
-    seeds = _seeds(seeds)
-    df = compare_models("1d", seeds) if df is None else df
-    return _curve_fig(df, "TAE", "1-D: y = sin x + cos x, TAE (eq 4.39)", seeds)
+def fig4_7(seeds=None, df: pd.DataFrame | None = None) -> Result:
+    return _comparison("fig4.7", "1d", "TAE", "1-D: y = sin x + cos x, TAE (eq 4.39)", seeds, df)
 
 
 @register("fig4.8", kind="figure", chapter=4, title="1-D RMSE per iteration")
-def fig4_8(seeds=None, df: pd.DataFrame | None = None) -> Figure:
-    seeds = _seeds(seeds)
-    df = compare_models("1d", seeds) if df is None else df
-    return _curve_fig(df, "RMSE", "1-D: y = sin x + cos x, RMSE (eq 4.40)", seeds)
+def fig4_8(seeds=None, df: pd.DataFrame | None = None) -> Result:
+    return _comparison("fig4.8", "1d", "RMSE", "1-D: y = sin x + cos x, RMSE (eq 4.40)", seeds, df)
 
 
 @register("fig4.9", kind="figure", chapter=4, title="2-D total absolute error per iteration")
-def fig4_9(seeds=None, df: pd.DataFrame | None = None) -> Figure:
-    seeds = _seeds(seeds)
-    df = compare_models("2d", seeds) if df is None else df
-    return _curve_fig(df, "TAE", "2-D: sin(πx1)·sin(πx2), TAE (eq 4.39)", seeds)
+def fig4_9(seeds=None, df: pd.DataFrame | None = None) -> Result:
+    return _comparison("fig4.9", "2d", "TAE", "2-D: sin(πx1)·sin(πx2), TAE (eq 4.39)", seeds, df)
 
 
 @register("fig4.10", kind="figure", chapter=4, title="2-D RMSE per iteration")
-def fig4_10(seeds=None, df: pd.DataFrame | None = None) -> Figure:
-    seeds = _seeds(seeds)
-    df = compare_models("2d", seeds) if df is None else df
-    return _curve_fig(df, "RMSE", "2-D: sin(πx1)·sin(πx2), RMSE (eq 4.40)", seeds)
+def fig4_10(seeds=None, df: pd.DataFrame | None = None) -> Result:
+    return _comparison("fig4.10", "2d", "RMSE", "2-D: sin(πx1)·sin(πx2), RMSE (eq 4.40)", seeds, df)
 
 
 def ranking_summary(df: pd.DataFrame) -> pd.DataFrame:
@@ -466,36 +586,47 @@ def ranking_summary(df: pd.DataFrame) -> pd.DataFrame:
 # ---------------------------------------------------------------------------------------------
 # beyond the thesis: memory needed to reach a target error; learning-rate range
 # ---------------------------------------------------------------------------------------------
-SIZES_1D = {"CMAC": [12, 20, 30, 45, 70, 100, 150], "FCMAC": [4, 6, 8, 11, 15, 20, 28],
-            "HCFCMAC": [4, 6, 8, 11, 15, 20, 28], "HC-uniform": [4, 6, 8, 11, 15, 20, 28]}
-
-
 def default_sizes() -> dict[str, list[int]]:
-    """Sizes of the memory sweep: all of ``SIZES_1D`` in full mode, every other one in quick mode."""
-    return SIZES_1D if not config.QUICK else {k: v[1::2] for k, v in SIZES_1D.items()}
+    """Sizes of the memory sweep for the current mode (``SETTINGS.current.memory_sizes``)."""
+    return {k: list(v) for k, v in SETTINGS.current.memory_sizes}
 
 
 def lr_grid() -> list[float]:
-    """Learning rates of the sweep (a subset in quick mode)."""
-    return LR_GRID if not config.QUICK else [0.2, 1.0, 1.9, 2.5, 4.0]
+    """Learning rates of the sweep for the current mode."""
+    return list(SETTINGS.current.lr_grid)
 
 
-def memory_sweep(key: str, seeds: Sequence[int], sizes: dict[str, list[int]] | None = None,
-                 iterations: int = 20, progress: bool = False) -> pd.DataFrame:
-    """Final test RMSE against memory for every model and size."""
-    prob = PROBLEMS[key]
-    sizes = default_sizes() if sizes is None else sizes
-    jobs = [(k, sz, s) for k, lst in sizes.items() for sz in lst for s in seeds]
-    if progress:
-        from tqdm.auto import tqdm
-        jobs = tqdm(jobs, desc="memory sweep")
+def _memory_seed(seed: int, key: str, sizes: tuple[tuple[str, tuple[int, ...]], ...], iterations: int) -> list[dict]:
+    """Worker: every model and size of the memory sweep on the training set of one seed."""
     recs = []
-    for k, sz, s in jobs:
-        _, df = train_curve(k, sz, prob, s, iterations)
-        last = df.iloc[-1]
-        recs.append(dict(model=k, size=sz, seed=s, cells=int(last.cells), adjustable=int(last.adjustable),
-                         RMSE_test=float(last.RMSE_test), RMSE=float(last.RMSE)))
-    return pd.DataFrame(recs)
+    for k, lst in sizes:
+        for sz in lst:
+            _, df = train_curve(k, sz, PROBLEMS[key], seed, iterations)
+            last = df.iloc[-1]
+            recs.append(dict(model=k, size=sz, seed=seed, cells=int(last.cells), adjustable=int(last.adjustable),
+                             RMSE_test=float(last.RMSE_test), RMSE=float(last.RMSE)))
+    return recs
+
+
+def _by_seed_order(per_seed: list[list[dict]], n_per_seed: int) -> pd.DataFrame:
+    """Rows of per-seed workers back in the (setting, seed) order of a sequential loop."""
+    return pd.DataFrame([per_seed[i][j] for j in range(n_per_seed) for i in range(len(per_seed))])
+
+
+@lru_cache(maxsize=4)
+def _memory_sweep(key: str, seeds: tuple[int, ...], sizes: tuple[tuple[str, tuple[int, ...]], ...],
+                  iterations: int) -> pd.DataFrame:
+    per_seed = map_seeds(_memory_seed, seeds, key, sizes, iterations)
+    return _by_seed_order(per_seed, sum(len(v) for _, v in sizes))
+
+
+def memory_sweep(key: str, seeds: Sequence[int] | None = None, sizes: dict[str, list[int]] | None = None,
+                 iterations: int = 20) -> pd.DataFrame:
+    """Final test RMSE against memory for every model and size (seeds in parallel, cached)."""
+    sizes = default_sizes() if sizes is None else sizes
+    seeds = _seed_list(seeds, SETTINGS.current.memory_seeds)
+    frozen = tuple((k, tuple(int(x) for x in v)) for k, v in sizes.items())
+    return _memory_sweep(key, seeds, frozen, int(iterations)).copy()
 
 
 def cells_to_target(sweep: pd.DataFrame, target: float, measure: str = "cells") -> pd.DataFrame:
@@ -509,47 +640,70 @@ def cells_to_target(sweep: pd.DataFrame, target: float, measure: str = "cells") 
     return pd.DataFrame(rows).set_index("model")
 
 
-def lr_sweep(key: str, seeds: Sequence[int], lrs: Sequence[float], iterations: int = 20,
-             models=("CMAC", "FCMAC", "HCFCMAC"), progress: bool = False) -> pd.DataFrame:
+def _lr_seed(seed: int, key: str, models: tuple[str, ...], lrs: tuple[float, ...], iterations: int,
+             rf: bool) -> list[dict]:
+    """Worker: final training RMSE of every model and rate on one seed (``rf``: the rate is the
+    receptive-field rate; otherwise the weight rate)."""
+    prob = PROBLEMS[key]
+    recs = []
+    for k in models:
+        for r in lrs:
+            X, y, _, _ = data_for(prob, seed)
+            y0 = rmse(y, np.zeros_like(y))
+            if rf:
+                _, df = train_curve(k, BUDGETS[key][k], prob, seed, iterations, lr_rf=r)
+            else:
+                _, df = train_curve(k, BUDGETS[key][k], prob, seed, iterations, lr=r)
+            fin = float(df.RMSE.iloc[-1])
+            rec = dict(model=k, lr_rf=r) if rf else dict(model=k, lr=r)
+            rec.update(seed=seed, RMSE=fin)
+            if rf:
+                rec["RMSE_test"] = float(df.RMSE_test.iloc[-1])
+            rec["diverged"] = bool(not np.isfinite(fin) or fin > 10 * y0)
+            recs.append(rec)
+    return recs
+
+
+@lru_cache(maxsize=8)
+def _lr_sweep(key: str, seeds: tuple[int, ...], lrs: tuple[float, ...], iterations: int, models: tuple[str, ...],
+              rf: bool) -> pd.DataFrame:
+    per_seed = map_seeds(_lr_seed, seeds, key, models, lrs, iterations, rf)
+    return _by_seed_order(per_seed, len(models) * len(lrs))
+
+
+def lr_sweep(key: str, seeds: Sequence[int] | None = None, lrs: Sequence[float] | None = None, iterations: int = 20,
+             models=("CMAC", "FCMAC", "HCFCMAC")) -> pd.DataFrame:
     """Final training RMSE for each learning rate; ``diverged`` when non-finite or above 10× the initial error."""
-    prob = PROBLEMS[key]
-    jobs = [(k, lr, s) for k in models for lr in lrs for s in seeds]
-    if progress:
-        from tqdm.auto import tqdm
-        jobs = tqdm(jobs, desc="learning-rate sweep")
-    recs = []
-    for k, lr, s in jobs:
-        X, y, _, _ = data_for(prob, s)
-        y0 = rmse(y, np.zeros_like(y))
-        _, df = train_curve(k, BUDGETS[key][k], prob, s, iterations, lr=lr)
-        fin = float(df.RMSE.iloc[-1])
-        recs.append(dict(model=k, lr=lr, seed=s, RMSE=fin, diverged=bool(not np.isfinite(fin) or fin > 10 * y0)))
-    return pd.DataFrame(recs)
+    S = SETTINGS.current
+    lrs = S.lr_grid if lrs is None else lrs
+    return _lr_sweep(key, _seed_list(seeds, S.lr_seeds), tuple(float(x) for x in lrs), int(iterations),
+                     tuple(models), False).copy()
 
 
-def lr_rf_sweep(key: str, seeds: Sequence[int], rates: Sequence[float], iterations: int = 20,
-                models=("FCMAC", "HCFCMAC"), progress: bool = False) -> pd.DataFrame:
+def lr_rf_sweep(key: str, seeds: Sequence[int] | None = None, rates: Sequence[float] | None = None,
+                iterations: int = 20, models=("FCMAC", "HCFCMAC")) -> pd.DataFrame:
     """Final training RMSE against the receptive-field learning rate (consequent rate fixed at ``LR``)."""
-    prob = PROBLEMS[key]
-    jobs = [(k, r, s) for k in models for r in rates for s in seeds]
-    if progress:
-        from tqdm.auto import tqdm
-        jobs = tqdm(jobs, desc="receptive-field rate sweep")
-    recs = []
-    for k, r, s in jobs:
-        X, y, _, _ = data_for(prob, s)
-        y0 = rmse(y, np.zeros_like(y))
-        _, df = train_curve(k, BUDGETS[key][k], prob, s, iterations, lr_rf=r)
-        fin = float(df.RMSE.iloc[-1])
-        recs.append(dict(model=k, lr_rf=r, seed=s, RMSE=fin, RMSE_test=float(df.RMSE_test.iloc[-1]),
-                         diverged=bool(not np.isfinite(fin) or fin > 10 * y0)))
-    return pd.DataFrame(recs)
+    S = SETTINGS.current
+    rates = S.rf_rates if rates is None else rates
+    return _lr_sweep(key, _seed_list(seeds, S.lr_seeds), tuple(float(x) for x in rates), int(iterations),
+                     tuple(models), True).copy()
+
+
+@register("tab4.x_lr_rf", kind="table", chapter=4,
+          title="Median final RMSE against the receptive-field learning rate (weights at 0.5)")
+def tab4_x_lr_rf(seeds=None) -> Result:
+    df = lr_rf_sweep("1d", seeds)
+    tab = df.groupby(["lr_rf", "model"]).agg(train_RMSE=("RMSE", "median"), test_RMSE=("RMSE_test", "median"),
+                                              diverged=("diverged", "mean")).unstack("model")
+    return Result(tab, extras={"seeds": tuple(sorted(int(x) for x in df.seed.unique()))})
 
 
 @register("fig4.x_memory", kind="figure", chapter=4, title="Test RMSE against memory for CMAC, FCMAC, HCFCMAC")
 def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float = 0.05,
-                  measure: str = "adjustable") -> Figure:
-    seeds = config.seeds(quick=2, full=10) if seeds is None else list(seeds)
+                  measure: str = "adjustable") -> Result:
+    """Accuracy against memory; the §4.5 claim "HCFCMAC needs less memory" holds if it needs strictly the
+    fewest adjustable numbers for a median test RMSE ≤ ``target`` (a model that never reaches it counts as ∞)."""
+    seeds = list(_seed_list(seeds, SETTINGS.current.memory_seeds))
     sweep = memory_sweep("1d", seeds) if sweep is None else sweep
     fig, ax = plotting.subplots(figsize=(6.4, 3.8))
     for k, sub in sweep.groupby("model", sort=False):
@@ -563,13 +717,23 @@ def fig4_x_memory(seeds=None, sweep: pd.DataFrame | None = None, target: float =
            ylabel="test RMSE after 20 iterations (-)", title="1-D sin x + cos x: accuracy vs memory")
     ax.legend(fontsize=8)
     plotting.stamp(fig, seeds=seeds, extra="median, band = min–max over seeds")
-    return fig
+    targets = pd.concat([cells_to_target(sweep, t, meas).iloc[:, :1] for meas in ("cells", "adjustable")
+                         for t in (target, 0.02)], axis=1)
+    targets["best median test RMSE in sweep"] = cells_to_target(sweep, target, "cells").iloc[:, 1]
+    need = cells_to_target(sweep, target, "adjustable").iloc[:, 0].astype(float).fillna(np.inf)
+    holds = bool(need["HCFCMAC"] < need.drop("HCFCMAC").min())
+    value = Value("sec4.5.less_memory", holds, seeds=tuple(seeds),
+                  detail=f"adjustable numbers for test RMSE ≤ {target:g}: "
+                         + ", ".join(f"{k} {'not reached' if np.isinf(v) else int(v)}" for k, v in need.items()))
+    return Result(fig, [value], extras={"targets": targets, "seeds": tuple(seeds)})
 
 
 @register("fig4.x_lr", kind="figure", chapter=4, title="Learning-rate range: convergence and divergence")
-def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None, cap: float = 10.0) -> Figure:
-    seeds = config.seeds(quick=2, full=5) if seeds is None else list(seeds)
-    sweep = lr_sweep("1d", seeds, lr_grid()) if sweep is None else sweep
+def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None, cap: float = 10.0) -> Result:
+    """Where learning converges; the §4.1 claim (a range of rates over which learning converges) holds if,
+    for every model, some rate has no diverged seed at it or at any smaller rate of the grid."""
+    seeds = list(_seed_list(seeds, SETTINGS.current.lr_seeds))
+    sweep = lr_sweep("1d", seeds) if sweep is None else sweep
     fig, ax = plotting.subplots(figsize=(6.4, 3.8))
     for k, sub in sweep.groupby("model", sort=False):
         g = sub.groupby("lr")
@@ -586,7 +750,17 @@ def fig4_x_lr(seeds=None, sweep: pd.DataFrame | None = None, cap: float = 10.0) 
            title="1-D: where learning converges (× = diverged in ≥ 1 seed)")
     ax.legend(fontsize=8, loc="upper left")
     plotting.stamp(fig, seeds=seeds, extra="median over seeds")
-    return fig
+    ok = {}
+    for k, sub in sweep.groupby("model"):
+        conv = sub.groupby("lr").diverged.sum()
+        largest_safe = max((lr for lr in conv.index if (conv[conv.index <= lr] == 0).all()), default=None)
+        first_div = min((lr for lr in conv.index if conv[lr] > 0), default=None)
+        ok[k] = (largest_safe, first_div)
+    summary = pd.DataFrame(ok, index=["largest rate with no divergence below it", "smallest rate that diverged"]).T
+    exists = all(v[0] is not None for v in ok.values())
+    value = Value("sec4.1.convergence_range", exists, seeds=tuple(seeds),
+                  detail="; ".join(f"{k}: converges up to {v[0]}, first divergence at {v[1]}" for k, v in ok.items())
+                         + "; derived per-sample w^m bound 2/Σq² ≥ 2")
+    diverged = sweep.groupby(["model", "lr"]).diverged.mean().unstack("model")
+    return Result(fig, [value], extras={"summary": summary, "diverged": diverged, "seeds": tuple(seeds)})
 
-
-LR_GRID = [0.05, 0.2, 0.5, 1.0, 1.5, 1.9, 2.1, 2.5, 3.0, 4.0]
