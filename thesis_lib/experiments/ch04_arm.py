@@ -10,19 +10,22 @@ All runs share one protocol (see :mod:`thesis_lib.robots.arm_control` for the co
 * test = one closed-loop period with the network alone, from the same initial posture.
 
 Runs are cached per (model, size, layers, seed, checkpoints) so the figures and tables of one notebook
-share them.
+share them; the seeds of an ensemble that are not cached yet train in parallel (:func:`runs`). The
+registered functions also compute and judge the registry rows of §4.6 (``Result`` values).
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 import pandas as pd
 
-from thesis_lib import config, diagrams, plotting
-from thesis_lib.experiments import register
+from thesis_lib import config, diagrams, plotting, repro
+from thesis_lib.experiments import Result, Value, register
+from thesis_lib.parallel import map_seeds
 from thesis_lib.robots.arm import CircleTrajectory, PlanarArm
 from thesis_lib.robots.arm_control import (
     LearnedIKController,
@@ -41,10 +44,6 @@ NEIGHBOURHOOD = 0.2  # §4.6.5c
 HOME_ANGLE = 0.5  # rad, uniform bend the initial posture is closest to (our choice)
 JITTER = 0.15  # rad, per-seed perturbation of that posture
 CMAC_LAYERS = 4  # N_l of the generalising Albus CMAC (our choice; the thesis gives none)
-TABLE_CYCLES = config.pick(quick=50, full=500)
-FIG_CYCLES = config.pick(quick=(10, 100, 300), full=(100, 1000, 3000))
-CMAC_FIG_CYCLES = config.pick(quick=10, full=100)
-LOG_EVERY = config.pick(quick=5, full=10)
 HCF_FIG_SIZE = 5  # HCFCMAC 5^5 for Figs 4.15–4.18 (the thesis's best size)
 CMAC_FIG_SIZE = 7  # CMAC 7^5 for Fig 4.14 (closest Table 4.3 row to the prose's 10^4, C3)
 
@@ -62,8 +61,36 @@ TABLE_NETWORKS: tuple[tuple[str, str, int, int], ...] = (
 )
 
 
+
+
+@dataclass(frozen=True)
+class Ch04ArmSettings:
+    """Run scale of the §4.6 arm experiments (the notebook prints both modes side by side)."""
+
+    seeds: int                      # initial postures / network initialisations
+    table_cycles: int               # training cycles of Table 4.3
+    fig_cycles: tuple[int, int, int]  # checkpoints of Figs 4.15-4.18 (the thesis's 100 / 1000 / 3000)
+    cmac_fig_cycles: int            # training cycles of Fig 4.14 (the thesis's 100)
+    log_every: int                  # training-log interval (cycles)
+
+
+SETTINGS = config.Scale(
+    quick=Ch04ArmSettings(seeds=2, table_cycles=50, fig_cycles=(10, 100, 300), cmac_fig_cycles=10, log_every=5),
+    full=Ch04ArmSettings(seeds=4, table_cycles=500, fig_cycles=(100, 1000, 3000), cmac_fig_cycles=100, log_every=10),
+)
+
+
 def default_seeds() -> list[int]:
-    return config.seeds(quick=2, full=4)
+    return list(range(SETTINGS.current.seeds))
+
+
+def _seed_list(seeds) -> list[int]:
+    return default_seeds() if seeds is None else [int(x) for x in seeds]
+
+
+def _sd(x) -> float:
+    x = np.asarray(x, dtype=float)
+    return float(x.std(ddof=1)) if x.size > 1 else 0.0
 
 
 # ---------------------------------------------------------------------------------------------
@@ -119,10 +146,38 @@ class RunResult:
         }
 
 
-@lru_cache(maxsize=64)
+_RUNS: dict[tuple, RunResult] = {}
+
+
+def _key(kind: str, cells_per_dim: int, seed: int, checkpoints, n_layers: int, log_every: int) -> tuple:
+    return (str(kind), int(cells_per_dim), int(seed), tuple(int(c) for c in checkpoints), int(n_layers),
+            int(log_every))
+
+
 def run(kind: str, cells_per_dim: int, seed: int, checkpoints: tuple[int, ...], n_layers: int = 1,
         log_every: int = 10) -> RunResult:
-    """Train one network on the arm of ``setup(seed)`` and test it after each checkpoint (cycles)."""
+    """Train one network on the arm of ``setup(seed)`` and test it after each checkpoint (cached)."""
+    key = _key(kind, cells_per_dim, seed, checkpoints, n_layers, log_every)
+    if key not in _RUNS:
+        _RUNS[key] = _train(seed, *key[:2], *key[3:])
+    return _RUNS[key]
+
+
+def runs(kind: str, cells_per_dim: int, seeds: Sequence[int], checkpoints: tuple[int, ...], n_layers: int = 1,
+         log_every: int = 10) -> list[RunResult]:
+    """:func:`run` for every seed; seeds not cached yet train in parallel (``parallel.map_seeds``)."""
+    keys = [_key(kind, cells_per_dim, sd, checkpoints, n_layers, log_every) for sd in seeds]
+    todo = list(dict.fromkeys(k for k in keys if k not in _RUNS))
+    k0 = keys[0] if keys else None
+    if todo:
+        done = map_seeds(_train, [k[2] for k in todo], *k0[:2], *k0[3:])
+        _RUNS.update(zip(todo, done))
+    return [_RUNS[k] for k in keys]
+
+
+def _train(seed: int, kind: str, cells_per_dim: int, checkpoints: tuple[int, ...], n_layers: int,
+           log_every: int) -> RunResult:
+    """Worker: all randomness of a run comes from ``seed`` (its initial posture)."""
     s = setup(seed)
     if kind == "cmac":
         net = build_network("cmac", cells_per_dim, s.low, s.high, 3 * s.arm.n_joints, n_layers=n_layers)
@@ -151,24 +206,28 @@ def run(kind: str, cells_per_dim: int, seed: int, checkpoints: tuple[int, ...], 
 # tables
 # ---------------------------------------------------------------------------------------------
 @register("tab4.2", kind="table", chapter=4, title="Denavit–Hartenberg parameters of the 5-link arm")
-def tab4_2(seeds=None) -> pd.DataFrame:
-    """Table 4.2 as implemented (standard DH), with the link lengths of §4.6.4 (m, rad)."""
+def tab4_2(seeds=None, n_configurations: int = 200) -> Result:
+    """Table 4.2 as implemented (standard DH), with the link lengths of §4.6.4 (m, rad); the DH product is
+    compared with eq 4.48 on random configurations (uniform in [−π, π]^5, generator seed 0)."""
     arm = PlanarArm()
     rows = []
     for r in arm.dh_table():
         theta = "0" if r.joint is None else (f"q{r.joint + 1} − π/2" if r.theta_offset else f"q{r.joint + 1}")
         rows.append({"link": r.link, "a_i (m)": r.a, "α_i (rad)": r.alpha, "d_i (m)": r.d, "θ_i": theta})
-    return pd.DataFrame(rows).set_index("link")
+    Qs = np.random.default_rng(0).uniform(-np.pi, np.pi, size=(n_configurations, 5))
+    dh_err = float(max(np.abs(arm.dh_fk(qq) - arm.fk(qq)).max() for qq in Qs))
+    value = Value("tab4.2.dh_matches_eq4.48", bool(dh_err < 1e-12), detail=f"max |DH − eq 4.48| = {dh_err:.1e} m")
+    return Result(pd.DataFrame(rows).set_index("link"), [value],
+                  extras={"dh_error_m": dh_err, "n_configurations": n_configurations})
 
 
 def table4_3_runs(seeds=None, n_cycles: int | None = None, networks=TABLE_NETWORKS) -> pd.DataFrame:
     """One row per (network, seed): the Table 4.3 columns plus accuracy (closed-loop norm error)."""
-    seeds = default_seeds() if seeds is None else list(seeds)
-    n_cycles = TABLE_CYCLES if n_cycles is None else n_cycles
+    seeds = _seed_list(seeds)
+    n_cycles = SETTINGS.current.table_cycles if n_cycles is None else n_cycles
     rows = []
     for label, kind, m, nl in networks:
-        for sd in seeds:
-            res = run(kind, m, sd, (n_cycles,), nl, log_every=n_cycles)
+        for sd, res in zip(seeds, runs(kind, m, seeds, (n_cycles,), nl, log_every=n_cycles)):
             met = res.metrics(n_cycles)
             rows.append({
                 "network": label, "seed": sd, "memory": f"{m}^5", "total_cells": res.total_cells,
@@ -198,9 +257,50 @@ def summarise(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 @register("tab4.3", kind="table", chapter=4, title="CMAC vs HCFCMAC arm controllers by memory size")
-def tab4_3(seeds=None) -> pd.DataFrame:
-    """Table 4.3 (mean ± std over seeds) with accuracy columns added."""
-    return summarise(table4_3_runs(seeds))
+def tab4_3(seeds=None) -> Result:
+    """Table 4.3 (mean ± std over seeds) with accuracy columns added, and its registry rows: the printed
+    columns of the thesis's six networks and the qualitative claims (rankings of means over seeds)."""
+    seeds = _seed_list(seeds)
+    runs_tab = table4_3_runs(seeds)
+    tab = summarise(runs_tab)
+    thesis_rows = [n for n, *_ in TABLE_NETWORKS if "N_l" not in n]
+    sd_t = tuple(seeds)
+    values = []
+    for net in thesis_rows:
+        sub = runs_tab[runs_tab.network == net]
+        values.append(Value(f"tab4.3.{net}.total_cells", int(sub.total_cells.iloc[0])))
+        values.append(Value(f"tab4.3.{net}.train_time", float(sub.train_time_ms.mean()), spread=_sd(sub.train_time_ms),
+                            seeds=sd_t, verdict=repro.MISSING,
+                            reason="machine-dependent; compare the ratios between models instead"))
+        for col, key in [("trained_cells", "trained_cells"), ("AJA_rad", "AJA"), ("AJV_rad_s", "AJV"), ("COR_%", "COR")]:
+            values.append(Value(f"tab4.3.{net}.{key}", float(sub[col].mean()), spread=_sd(sub[col]), seeds=sd_t))
+    t = tab.loc[thesis_rows]
+    fastest = t.train_time_ms.idxmin()
+    values.append(Value("tab4.3.train_time_HCFCMAC_5^5_shortest", bool(fastest == "HCFCMAC_5^5"),
+                        detail=f"shortest mean training time: {fastest}"))
+    values.append(Value("tab4.3.train_time_HCFCMAC_10^5_slower_than_CMAC_10^5",
+                        bool(t.loc["HCFCMAC_10^5", "train_time_ms"] > t.loc["CMAC_10^5", "train_time_ms"]),
+                        detail=f"ratio HCFCMAC/CMAC at 10^5: "
+                               f"{t.loc['HCFCMAC_10^5', 'train_time_ms'] / t.loc['CMAC_10^5', 'train_time_ms']:.1f}"))
+    values.append(Value("tab4.3.COR_HCFCMAC_higher_at_equal_memory",
+                        bool(t.loc["HCFCMAC_10^5", "COR_%"] > t.loc["CMAC_10^5", "COR_%"]),
+                        detail=f"COR at 10^5: HCFCMAC {t.loc['HCFCMAC_10^5', 'COR_%']:.2f} %, "
+                               f"CMAC {t.loc['CMAC_10^5', 'COR_%']:.2f} %"))
+    cm_rows = [n for n in thesis_rows if n.startswith("CMAC")]
+    hc_rows = [n for n in thesis_rows if n.startswith("HCFCMAC")]
+    best_cm = t.loc[cm_rows, "e_mean_mm"].idxmin()
+    best_hc = t.loc[hc_rows, "e_mean_mm"].idxmin()
+    values.append(Value("tab4.3.CMAC_optimal_10_per_dim", bool(best_cm == "CMAC_10^5"),
+                        detail=f"lowest mean error among CMAC rows: {best_cm}"))
+    values.append(Value("tab4.3.HCFCMAC_optimal_5_per_dim", bool(best_hc == "HCFCMAC_5^5"),
+                        detail=f"lowest mean error among HCFCMAC rows: {best_hc}"))
+    best_any_cm = tab.loc[[n for n in tab.index if n.startswith("CMAC")], "e_mean_mm"].idxmin()
+    better = t.loc[best_hc, "e_mean_mm"] < t.loc[best_cm, "e_mean_mm"]
+    values.append(Value("tab4.3.HCFCMAC_better_than_CMAC", bool(better),
+                        detail=f"best HCFCMAC {best_hc}: {t.loc[best_hc, 'e_mean_mm']:.3f} mm; best one-layer CMAC "
+                               f"{best_cm}: {t.loc[best_cm, 'e_mean_mm']:.3f} mm; best CMAC of any kind {best_any_cm}: "
+                               f"{tab.loc[best_any_cm, 'e_mean_mm']:.3f} mm"))
+    return Result(tab, values, extras={"runs": runs_tab, "seeds": sd_t})
 
 
 # ---------------------------------------------------------------------------------------------
@@ -258,7 +358,7 @@ def fig4_11(seeds=None):
 @register("fig4.12", kind="figure", chapter=4, title="Initial configuration of the robot arm")
 def fig4_12(seeds=None):
     """The arm at its initial posture (seed 0 and the other seeds' postures) with the target circle."""
-    seeds = default_seeds() if seeds is None else list(seeds)
+    seeds = _seed_list(seeds)
     fig, ax = plotting.subplots(figsize=(5.5, 5))
     s0 = setup(seeds[0])
     circ = s0.traj.position(s0.traj.times(1.0))
@@ -271,7 +371,12 @@ def fig4_12(seeds=None):
     _axes_arm(ax)
     ax.legend(loc="upper right", fontsize=8)
     ax.set_title("Fig 4.12: initial configuration")
-    return plotting.stamp(fig, seeds=seeds)
+    plotting.stamp(fig, seeds=seeds)
+    traj = s0.traj
+    values = [Value("sec4.6.4.cycle_time", traj.period, detail="2π/ω of eq 4.53"),
+              Value("sec4.6.4.centre_Z", traj.center[1], detail="centre of eq 4.53 as implemented")]
+    postures = pd.DataFrame({f"seed {sd}": setup(sd).q0 for sd in seeds}, index=[f"q{i}" for i in range(1, 6)])
+    return Result(fig, values, extras={"postures": postures, "trajectory": traj})
 
 
 @register("fig4.13", kind="figure", chapter=4, title="Planar manipulator diagram")
@@ -314,12 +419,16 @@ def _time_panels(axs, r: Rollout, color=None, label=None, alpha=1.0):
 
 @register("fig4.14", kind="figure", chapter=4, title="CMAC after 100 iterations: norm error, joint angles, velocities")
 def fig4_14(seeds=None):
-    """Fig 4.14: generalising Albus CMAC (7^5 first layer, N_l = 4) after ``CMAC_FIG_CYCLES`` cycles."""
-    seeds = default_seeds() if seeds is None else list(seeds)
+    """Fig 4.14: generalising Albus CMAC (7^5 first layer, N_l = 4) after ``cmac_fig_cycles`` cycles.
+
+    "Stable" is judged over a second test period: the largest error of period 2 is at most 1.5 × that of
+    period 1 for every seed."""
+    S = SETTINGS.current
+    seeds = _seed_list(seeds)
     fig, axs = plotting.subplots(1, 3, figsize=(12, 3.4))
-    for k, sd in enumerate(seeds):
-        res = run("cmac", CMAC_FIG_SIZE, sd, (CMAC_FIG_CYCLES,), CMAC_LAYERS, LOG_EVERY)
-        r = res.rollouts[CMAC_FIG_CYCLES]
+    cm = cmac_fig_runs(seeds)
+    for k, (sd, res) in enumerate(zip(seeds, cm)):
+        r = res.rollouts[S.cmac_fig_cycles]
         if k == 0:
             _time_panels(axs, r, color="tab:blue", label=f"seed {sd}")
         else:
@@ -329,17 +438,39 @@ def fig4_14(seeds=None):
     axs[2].set(xlabel="t (s)", ylabel="joint velocity (rad/s)", title=f"joint velocities (seed {seeds[0]})")
     axs[0].legend(fontsize=7)
     axs[1].legend(fontsize=7, ncol=2)
-    fig.suptitle(f"Fig 4.14: CMAC {CMAC_FIG_SIZE}^5 (N_l = {CMAC_LAYERS}) after {CMAC_FIG_CYCLES} cycles")
-    return plotting.stamp(fig, seeds=seeds)
+    fig.suptitle(f"Fig 4.14: CMAC {CMAC_FIG_SIZE}^5 (N_l = {CMAC_LAYERS}) after {S.cmac_fig_cycles} cycles")
+    plotting.stamp(fig, seeds=seeds)
+    cm_max = np.array([r.metrics(S.cmac_fig_cycles)["e_max_mm"] for r in cm])
+    cm_av = np.array([r.metrics(S.cmac_fig_cycles)["e_av_mm"] for r in cm])
+    ratios = []
+    for res in cm:
+        s = setup(res.seed)
+        r2 = res.controller.rollout(s.traj, s.q0, n_periods=2.0)
+        n = s.traj.steps_per_period
+        ratios.append(float(r2.norm_error[n + 1:].max() / r2.norm_error[1:n + 1].max()))
+    values = [Value("fig4.14.max_norm_error", float(cm_max.mean()), spread=_sd(cm_max), seeds=tuple(seeds)),
+              Value("fig4.14.stable", bool(np.all(np.array(ratios) <= 1.5)),
+                    detail=f"max error period 2 / period 1 = {np.round(ratios, 2).tolist()}")]
+    summary = (f"max norm error {cm_max.mean():.3f} ± {_sd(cm_max):.3f} mm, E_av {cm_av.mean():.3f} ± "
+               f"{_sd(cm_av):.3f} mm")
+    return Result(fig, values, extras={"runs": cm, "summary": summary, "seeds": tuple(seeds)})
+
+
+def cmac_fig_runs(seeds=None, cycles: tuple[int, ...] | None = None) -> list[RunResult]:
+    """The generalising CMAC 7^5 (N_l = 4) of Figs 4.14/4.18, one per seed (parallel, cached)."""
+    S = SETTINGS.current
+    cycles = (S.cmac_fig_cycles,) if cycles is None else tuple(cycles)
+    return runs("cmac", CMAC_FIG_SIZE, _seed_list(seeds), cycles, CMAC_LAYERS, S.log_every)
 
 
 def hcf_runs(seeds=None) -> list[RunResult]:
-    seeds = default_seeds() if seeds is None else list(seeds)
-    return [run("hcfcmac", HCF_FIG_SIZE, sd, FIG_CYCLES, 1, LOG_EVERY) for sd in seeds]
+    S = SETTINGS.current
+    return runs("hcfcmac", HCF_FIG_SIZE, _seed_list(seeds), S.fig_cycles, 1, S.log_every)
 
 
 def _per_checkpoint(seeds, what: str, ylabel: str, title: str, fig_id: str):
-    seeds = default_seeds() if seeds is None else list(seeds)
+    FIG_CYCLES = SETTINGS.current.fig_cycles
+    seeds = _seed_list(seeds)
     runs = hcf_runs(seeds)
     # The norm error falls by orders of magnitude between checkpoints: a shared axis would flatten the
     # later panels, so each norm-error panel gets its own y range (angles/velocities share one).
@@ -377,18 +508,46 @@ def fig4_16(seeds=None):
     return _per_checkpoint(seeds, "angles", "joint angle (rad)", "joint angles", "Fig 4.16")
 
 
+def hcf_checkpoint_table(runs_h: list[RunResult]) -> pd.DataFrame:
+    """Max norm error and E_av (mean ± s.d. over seeds) of the HCFCMAC runs at each checkpoint."""
+    rows = []
+    for c in SETTINGS.current.fig_cycles:
+        m = np.array([[r.metrics(c)["e_max_mm"], r.metrics(c)["e_av_mm"]] for r in runs_h])
+        rows.append({"cycles": c, "max E_norm (mm)": m[:, 0].mean(), "± (max)": _sd(m[:, 0]),
+                     "E_av (mm)": m[:, 1].mean(), "± (E_av)": _sd(m[:, 1])})
+    return pd.DataFrame(rows).set_index("cycles")
+
+
 @register("fig4.17", kind="figure", chapter=4, title="HCFCMAC norm error after 100/1000/3000 cycles")
-def fig4_17(seeds=None):
-    return _per_checkpoint(seeds, "norm", "norm error E_norm (mm)", "norm error (eq 4.54)", "Fig 4.17")
+def fig4_17(seeds=None) -> Result:
+    """Norm error per checkpoint; "the same at 3000 cycles" holds if E_av at the last checkpoint is within
+    ±20 % of E_av at the middle one."""
+    seeds = _seed_list(seeds)
+    fig = _per_checkpoint(seeds, "norm", "norm error E_norm (mm)", "norm error (eq 4.54)", "Fig 4.17")
+    hcf_tab = hcf_checkpoint_table(hcf_runs(seeds))
+    c_mid, c_end = SETTINGS.current.fig_cycles[1], SETTINGS.current.fig_cycles[2]
+    same = abs(hcf_tab.loc[c_end, "E_av (mm)"] / hcf_tab.loc[c_mid, "E_av (mm)"] - 1) <= 0.2
+    values = [Value("fig4.17.max_norm_error_1000", float(hcf_tab.loc[c_mid, "max E_norm (mm)"]),
+                    spread=float(hcf_tab.loc[c_mid, "± (max)"]), seeds=tuple(seeds)),
+              Value("fig4.17.same_at_3000", bool(same),
+                    detail=f"E_av {hcf_tab.loc[c_mid, 'E_av (mm)']:.3f} mm at {c_mid} vs "
+                           f"{hcf_tab.loc[c_end, 'E_av (mm)']:.3f} mm at {c_end} cycles")]
+    return Result(fig, values, extras={"table": hcf_tab})
 
 
 @register("fig4.18", kind="figure", chapter=4, title="HCFCMAC average error over 3000 cycles")
 def fig4_18(seeds=None):
     """Eq 4.55 per cycle on the training samples (one-step error of the network's initial solution),
-    mean ± std over seeds, HCFCMAC 5^5 vs CMAC 7^5 (N_l = 4) trained as long; dots: closed-loop E_av."""
-    seeds = default_seeds() if seeds is None else list(seeds)
-    runs = {"HCFCMAC": hcf_runs(seeds),
-            "CMAC": [run("cmac", CMAC_FIG_SIZE, sd, FIG_CYCLES, CMAC_LAYERS, LOG_EVERY) for sd in seeds]}
+    mean ± std over seeds, HCFCMAC 5^5 vs CMAC 7^5 (N_l = 4) trained as long; dots: closed-loop E_av.
+
+    Also judges: E_av below 0.1 mm for every seed at the last checkpoint; "HCFCMAC converges faster"
+    (mean cycles until the one-step error first reaches 2 × its final value); and "HCFCMAC is more accurate"
+    (max norm error of HCFCMAC at the middle checkpoint below the CMAC of Fig 4.14 by more than the larger
+    seed-to-seed s.d.)."""
+    S = SETTINGS.current
+    FIG_CYCLES = S.fig_cycles
+    seeds = _seed_list(seeds)
+    runs = {"HCFCMAC": hcf_runs(seeds), "CMAC": cmac_fig_runs(seeds, FIG_CYCLES)}
     fig, ax = plotting.subplots(figsize=(7, 4))
     for name, rr in runs.items():
         cyc = np.array(rr[0].log.cycle)
@@ -405,7 +564,33 @@ def fig4_18(seeds=None):
     ax.set(xscale="log", yscale="log", xlabel="training cycle", ylabel="average error E_av (mm)",
            title="Fig 4.18: average error (eq 4.55)")
     ax.legend(fontsize=7)
-    return plotting.stamp(fig, seeds=seeds)
+    plotting.stamp(fig, seeds=seeds)
+
+    runs_h, cm_long = runs["HCFCMAC"], runs["CMAC"]
+    c_mid, c_end = FIG_CYCLES[1], FIG_CYCLES[2]
+    final_av = np.array([r.metrics(c_end)["e_av_mm"] for r in runs_h])
+
+    def cycles_to(res: RunResult, factor: float = 2.0) -> int:
+        e = np.array(res.log.e_av)
+        return int(np.array(res.log.cycle)[np.argmax(e <= factor * e[-1])])
+
+    n_h = np.mean([cycles_to(r) for r in runs_h])
+    n_c = np.mean([cycles_to(r) for r in cm_long])
+    h_max = np.array([r.metrics(c_mid)["e_max_mm"] for r in runs_h])
+    cm_max = np.array([r.metrics(S.cmac_fig_cycles)["e_max_mm"] for r in cmac_fig_runs(seeds)])
+    spread = max(_sd(h_max), _sd(cm_max))
+    values = [
+        Value("fig4.18.average_below_0.1mm", bool(np.all(final_av < 0.1)),
+              detail=f"closed-loop E_av after {c_end} cycles: {np.round(final_av, 3).tolist()} mm"),
+        Value("fig4.18.HCFCMAC_converges_faster", bool(n_h < n_c),
+              detail=f"cycles to reach 2× the final one-step error: HCFCMAC {n_h:.0f}, CMAC {n_c:.0f} (means over seeds)"),
+        Value("sec4.6.5.HCFCMAC_more_accurate", bool(cm_max.mean() - h_max.mean() > spread),
+              detail=f"max E_norm: HCFCMAC 5^5 after {c_mid} cycles {h_max.mean():.3f} ± {_sd(h_max):.3f} mm, "
+                     f"CMAC 7^5 (N_l = 4) after {S.cmac_fig_cycles} cycles {cm_max.mean():.3f} ± {_sd(cm_max):.3f} mm"
+                     + (" (difference smaller than the seed spread)" if abs(h_max.mean() - cm_max.mean()) < spread
+                        else "")),
+    ]
+    return Result(fig, values, extras={"runs": runs})
 
 
 # ---------------------------------------------------------------------------------------------
