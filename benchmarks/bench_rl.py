@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 import time
 
-from thesis_lib.experiments.ch05 import GRID_MAP
+from thesis_lib import config
 from thesis_lib.rl.grid import load_fig5_4
 from thesis_lib.rl.planner import FootstepPlanner
 from thesis_lib.rl.qlearning import QLearner, run_grid_batch
@@ -41,7 +41,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args()
-    g = load_fig5_4(GRID_MAP, reward="eq5.11_additive")
+    g = load_fig5_4(config.DATA_DIR / "grid_fig5_4.txt", reward="eq5.11_additive")
     B, E = (8, 100) if args.quick else (20, 300)
     t0 = time.perf_counter()
     n_seq = sequential_grid(g, B, E, seed=0)
