@@ -721,7 +721,11 @@ def fig5_x_max_speed(seeds=None, table: pd.DataFrame | None = None) -> Result:
               Value("fig5.12.threshold_exists", bool(np.isfinite(v_thr)),
                     detail=f"every speed up to {v_thr:.3f} m/s is solvable and some faster ones are not "
                            "(exhaustive search)")]
-    return Result(fig, values, extras={"table": t})
+    ok = (t["solvable share of speeds in (0, 0.3) m/s"] >= 1.0).cumprod().astype(bool)  # every smaller size too
+    sizes_ok = t.loc[ok, "obstacle size (m)"]
+    every = (f"every speed of the §5.8a test range (0, 0.3) m/s admits a solution for obstacles up to "
+             f"{sizes_ok.max():.2f} m" if ok.iloc[0] else "some speed of the §5.8a test range has no solution")
+    return Result(fig, values, extras={"table": t, "test_range_solvable": every})
 
 
 @register("fig5.x_learners", kind="figure", chapter=5, title="Tabular Q vs FQL vs SOFQL on the step-over task: success vs episodes and wall time")
