@@ -175,6 +175,36 @@ def summarise_table41(df: pd.DataFrame) -> pd.DataFrame:
     return out
 
 
+def n_c_reading(quant_step: float, n_layers: int, length: float, dims: int, rule: str) -> int:
+    """Eqs 4.32-4.34 under one reading: N_c0 = length / S_c rounded by ``rule`` ("round" | "floor" | "ceil"),
+    N_c = N_c0^dims + (N_c0 + 1)^dims (N_l − 1)."""
+    r = length / (quant_step * n_layers)
+    if rule not in ("round", "floor", "ceil"):
+        raise ValueError(f"rule must be 'round', 'floor' or 'ceil', got {rule!r}")
+    n0 = {"round": int(np.floor(r + 0.5)), "floor": int(np.floor(r)), "ceil": int(np.ceil(r))}[rule]
+    return n0**dims + (n0 + 1) ** dims * (n_layers - 1)
+
+
+@register("tab4.x_nc_readings", kind="table", chapter=4,
+          title="Table 4.1 cell counts under every reading of eqs 4.32-4.34 (domain, dimension, rounding)")
+def tab4_x_nc_readings(seeds=None) -> pd.DataFrame:
+    """Every plausible reading of the garbled memory formula beside the printed counts (reference values)."""
+    from thesis_lib import repro
+
+    printed = {name: repro.reference(f"tab4.1.{name}.N_c").value for name in ("SIN", "FSIN")}
+    cases = []
+    for label, q, nl, length, dims, printed_nc in [
+            ("SIN on [0, 1], 1-D count", 0.0148, 15, 1.0, 1, printed["SIN"]),
+            ("SIN on [0, 1], 2-D count (4.34)", 0.0148, 15, 1.0, 2, printed["SIN"]),
+            ("SIN on [0, 2π], 1-D count", 0.0148, 15, TWO_PI, 1, printed["SIN"]),
+            ("SIN on [0, 2π], 2-D count", 0.0148, 15, TWO_PI, 2, printed["SIN"]),
+            ("FSIN on [0, 1]², 2-D count (4.34)", 0.00247, 41, 1.0, 2, printed["FSIN"])]:
+        cases.append({"case": label, "range/S_c": length / (q * nl),
+                      **{f"N_c ({rule})": n_c_reading(q, nl, length, dims, rule) for rule in ("round", "floor", "ceil")},
+                      "printed N_c": printed_nc})
+    return pd.DataFrame(cases).set_index("case")
+
+
 @register("tab4.1", kind="table", chapter=4, title="Required memory and E_square, 1-D vs 2-D CMAC")
 def tab4_1(seeds=None) -> Result:
     """Table 4.1 recomputed; N_c by eqs 4.32-4.34 (round to nearest, SIN as a 1-D count on [0, 2π])."""
