@@ -12,8 +12,6 @@ from functools import lru_cache
 
 import numpy as np
 import pandas as pd
-import sympy as sp
-from scipy import stats
 
 from thesis_lib import config, plotting
 from thesis_lib.experiments import Result, Value, register
@@ -133,6 +131,8 @@ def q_lambda_runs(seeds: Sequence[int] | None = None, lams: Sequence[float] | No
 def tab3_x_transition_rule(seeds=None) -> Result:
     """Sweeps of eq 3.4 until the table stops changing; the fixed point is compared with the closed form
     −(1 − γ^(k−1))/(1 − γ), which SymPy derives here from V_1 = 0, V_k = −1 + γ V_(k−1)."""
+    import sympy as sp  # imported here: seed workers import this module and need neither SymPy nor SciPy
+
     S = SETTINGS.current
     chain = chain_world()
     Q, changes = transition_rule_iterations(chain, gamma=S.gamma, n_iter=S.sweeps)
@@ -159,6 +159,8 @@ def tab3_x_transition_rule(seeds=None) -> Result:
 def fig3_x_q_lambda(seeds=None, runs: pd.DataFrame | None = None) -> Result:
     """Learning curves; the efficiency claim holds if the largest λ reaches a stable optimal greedy path in
     fewer episodes than λ = 0 on average, with a Welch t-test at p < 0.05."""
+    from scipy import stats
+
     runs = q_lambda_runs(seeds) if runs is None else runs
     fig, axes = plotting.subplots(1, 2, figsize=(10, 3.5))
     for lam, sub in runs.groupby("λ"):

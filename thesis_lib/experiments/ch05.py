@@ -26,7 +26,6 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
-from scipy import stats
 
 from thesis_lib import config, plotting, repro
 from thesis_lib.experiments import Result, Value, register
@@ -262,6 +261,8 @@ def fig5_5(seeds=None, runs: dict[str, GridBatchResult] | None = None) -> Result
 def fig5_6(seeds=None, runs: dict[str, GridBatchResult] | None = None) -> Result:
     """Reward sums, the policy-convergence episodes (mean ± s.d. over seeds) and a Welch t-test of
     "pseudo-exhaustive converges sooner" (one-sided claim, decided at p < 0.05)."""
+    from scipy import stats  # imported here: seed workers import this module and do not need SciPy
+
     seeds = _seeds(seeds, SETTINGS.current.grid_seeds)
     runs = grid_runs(seeds) if runs is None else runs
     fig, axes = plotting.subplots(1, 2, figsize=(10, 3.8), sharey=True)
