@@ -61,8 +61,8 @@ def pseudo_stochastic(q: ArrayLike, P: float, rng: np.random.Generator):
     P = validation.probability("P (probability of the greedy action)", P)
     qa, single = _as_q(q)
     g = _greedy(qa, _check_rng(rng))
+    explore = rng.random(qa.shape[0]) >= P  # drawn before the random actions (same stream as pseudo_exhaustive)
     rand = rng.integers(0, qa.shape[1], size=qa.shape[0])
-    explore = rng.random(qa.shape[0]) >= P
     return _out(np.where(explore, rand, g), single)
 
 
