@@ -1,0 +1,700 @@
+"""Chapter 6 §6.3.2: HCFCMACs learn the swing-leg joint profiles (Figs 6.16–6.21) and computed-torque tracking.
+
+The notebook ``book/ch06_biped_lowlevel.ipynb`` calls these functions. The thesis gives no hyper-parameter, no
+sample count, no θ1 range and no error figure for this section (inventory C20); every choice is a field of
+:data:`SETTINGS` (printed in the book) and an entry of ``data/errata/ch06.yaml``:
+
+* **Training data.** Two networks (hip, knee) with inputs (P3x, P3y), the swing foot relative to the stance foot.
+  Each training path is a swing step of the gait module (:mod:`thesis_lib.robots.biped.gait`) with lift-off
+  distance, landing distance and height drawn uniformly from the planner's action ranges
+  (:data:`thesis_lib.experiments.ch06_gait.SETTINGS`); on each path θ1 is drawn uniformly between its values at
+  lift-off and landing (the thesis's "θ1 within (θ1min, θ1max)"), P3x follows from θ1 and P3y from the spline,
+  and the targets are the IK hip and knee angles. With the gait module's stance law the hip sits at
+  ``x_hip = κ·P3x`` for every step, so θ1 — and therefore the IK angles — are functions of (P3x, P3y) alone:
+  two-input networks can represent them exactly for every step of a plan.
+* **Budget.** HCFCMAC, FCMAC and Albus CMAC get the same number of memory cells (virtual cells); their
+  adjustable numbers differ and are listed. Each model's learning rate and width (receptive-field width for
+  HCFCMAC/FCMAC, generalisation N_l for CMAC) come from a small sweep scored on a validation set drawn with
+  a seed outside the test seeds.
+* **Criteria** (the thesis's "approximates well" has no number): joint RMSE below ``fit_threshold_deg`` and
+  foot-position error below ``foot_threshold_fraction`` of the step height, judged by one-sided Wilcoxon
+  signed-rank tests across seeds; model comparisons use paired two-sided signed-rank tests.
+* **Tracking.** :class:`~thesis_lib.robots.biped.control.ComputedTorque` on the nominal RABBIT model drives a
+  plant whose masses and inertias are ``plant_mass_scale`` times larger, along the HCFCMAC references of the
+  plan; each single-support phase starts on its reference (the double support is not modelled).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+from scipy import stats
+
+from thesis_lib import config, plotting, repro
+from thesis_lib.cmac import HCFCMAC, AlbusCMAC, FuzzyCMAC
+from thesis_lib.experiments import Result, Value, ch06_gait, register
+from thesis_lib.parallel import map_seeds
+from thesis_lib.robots.biped import gait, ik
+from thesis_lib.robots.biped.control import ComputedTorque, JointReference
+from thesis_lib.robots.biped.model import FiveLinkBiped
+from thesis_lib.robots.biped.params import BipedParams
+from thesis_lib.robots.biped.spline import SwingPath
+
+KINDS = ("HCFCMAC", "FCMAC", "CMAC")
+JOINTS = ("hip", "knee")
+
+
+@dataclass(frozen=True)
+class LowLevelSettings:
+    """Settings of §6.3.2 (all our choices: the thesis gives none, inventory C20)."""
+
+    seeds: int = 10
+    n_train_paths: int = 40            # random swing steps in each seed's training set
+    samples_per_path: int = 15         # θ1 values drawn on each training path
+    n_test_paths: int = 50             # held-out swing steps per seed (own draw)
+    test_samples_per_path: int = 20
+    epochs: int = 20                   # online passes over the training set (shuffled each pass)
+    cells_per_dim: int = 12            # M̂ (HCFCMAC) = n_mf (FCMAC); CMAC gets the same number of cells
+    phi: float = 0.5                   # φ1 of eq 4.12
+    neighbourhood: float = 0.2         # N of eqs 4.29-4.30 (Table 4.3 value)
+    init_bins_factor: int = 2          # HCFCMAC pre-bins each input into factor·M̂ bins (continuous inputs)
+    lr_grid: tuple[float, ...] = (0.25, 0.5, 1.0)
+    width_grid: tuple[float, ...] = (0.5, 1.0, 2.0)  # HCFCMAC / FCMAC receptive-field width (× spacing)
+    layers_grid: tuple[int, ...] = (4, 8, 16)        # CMAC generalisation N_l
+    sweep_seed: int = 10_000           # training/validation draw of the sweep (not a test seed)
+    fit_threshold_deg: float = 2.0     # "approximates well": joint RMSE below this
+    foot_threshold_fraction: float = 0.1   # foot error below this fraction of the step height
+    alpha: float = 0.05                # significance level of the signed-rank tests
+    plan_seeds: int = 3                # ch06_gait planner seeds searched for the plan (lowest success is used)
+    track_steps: int = 99              # plan steps tracked on the dynamic model (all if larger)
+    omega_n: float = 20.0              # rad/s, computed-torque natural frequency (K_p = ω², K_d = 2ζω)
+    zeta: float = 1.0
+    plant_mass_scale: float = 1.1      # plant masses/inertias relative to the controller's model
+    track_rtol: float = 1e-7
+
+
+SETTINGS = config.Scale(
+    quick=LowLevelSettings(seeds=3, n_train_paths=30, n_test_paths=20, epochs=8, lr_grid=(0.25, 1.0),
+                           width_grid=(0.5, 1.0), layers_grid=(4, 8), track_steps=1),
+    full=LowLevelSettings(),
+)
+S = SETTINGS.current
+
+
+def _seeds(seeds: Sequence[int] | None, s: LowLevelSettings | None = None) -> tuple[int, ...]:
+    s = S if s is None else s
+    return tuple(range(s.seeds) if seeds is None else (int(x) for x in seeds))
+
+
+def legs() -> tuple[float, float]:
+    return ch06_gait.legs()
+
+
+def domain() -> tuple[np.ndarray, np.ndarray]:
+    """Input box of the networks: P3x ∈ [−L_max, L_max], P3y ∈ [0, h_max] (the planner's action ranges)."""
+    g = ch06_gait.S
+    return np.array([-max(g.lengths), 0.0]), np.array([max(g.lengths), max(g.heights)])
+
+
+# ============================================================================ data
+
+def joint_targets(p3: np.ndarray, kappa: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Stance angle θ1 and IK swing (hip, knee) angles (rad, (n, 2)) for swing-foot positions ``p3`` (n, 2).
+
+    The hip sits at ``κ·P3x`` (the gait module's stance law), so θ1 = asin(κ P3x/(l1 + l2)).
+    """
+    l1, l2 = legs()
+    kappa = ch06_gait.S.hip_fraction if kappa is None else kappa
+    p3 = np.asarray(p3, dtype=float)
+    t1 = np.arcsin(kappa * p3[:, 0] / (l1 + l2))
+    j = ik.joint_angles(ik.swing_leg_ik(t1, p3, l1, l2))
+    return t1, np.stack([j["swing_hip"], j["swing_knee"]], axis=1)
+
+
+def sample_paths(n_paths: int, per_path: int, seed: int) -> dict[str, np.ndarray]:
+    """Random swing steps and θ1 samples on them (see the module docstring): inputs, targets, step heights."""
+    for name, v in (("n_paths", n_paths), ("per_path", per_path)):
+        if not isinstance(v, (int, np.integer)) or v < 1:
+            raise ValueError(f"{name} must be an int >= 1, got {v!r}")
+    g = ch06_gait.S
+    l1, l2 = legs()
+    leg, kappa = l1 + l2, g.hip_fraction
+    rng = np.random.default_rng(seed)
+    P, H = [], []
+    for _ in range(n_paths):
+        back, fwd = rng.uniform(min(g.lengths), max(g.lengths), 2)
+        h = rng.uniform(min(g.heights), max(g.heights))
+        path = SwingPath(-back, fwd, h)
+        t1 = rng.uniform(np.arcsin(-kappa * back / leg), np.arcsin(kappa * fwd / leg), per_path)
+        x = np.clip(leg * np.sin(t1) / kappa, path.x_min, path.x_max)
+        P.append(np.stack([x, path.spline(x)], axis=1))
+        H.append(np.full(per_path, h))
+    X = np.concatenate(P)
+    X[:, 1] = np.maximum(X[:, 1], 0.0)
+    t1, Y = joint_targets(X)
+    return {"X": X, "Y": Y, "theta1": t1, "height": np.concatenate(H)}
+
+
+def foot_from_joints(theta1: np.ndarray, hk: np.ndarray) -> np.ndarray:
+    """Swing-foot position (n, 2) by forward kinematics of stance angle θ1 and swing (hip, knee) (rad)."""
+    l1, l2 = legs()
+    th4 = hk[:, 0]                  # hip = θ4 + θ3 with the torso upright (θ3 = 0)
+    th5 = th4 - hk[:, 1]            # knee = θ4 − θ5
+    theta = ik.from_thesis_angles(theta1, th4, th5 - th4)
+    return ik.forward_kinematics(theta, l1, l2)["swing_foot"]
+
+
+# ============================================================================ models
+
+class _Net:
+    """fit/predict adapter over today's CMAC API (one output). Replaced by the scikit-learn estimators of
+    ``thesis_lib.cmac`` once they land: only :func:`_make_model` builds models."""
+
+    def __init__(self, model: Any, kind: str, lr: float, epochs: int, seed: int) -> None:
+        self.model, self.kind, self.lr, self.epochs, self.seed = model, kind, lr, epochs, seed
+
+    def fit(self, X: np.ndarray, y: np.ndarray) -> _Net:
+        with np.errstate(over="ignore", invalid="ignore"):
+            self.model.fit(X, y, epochs=self.epochs, lr=self.lr, batch_size=1, shuffle=True, seed=self.seed)
+        return self
+
+    def predict(self, X: np.ndarray) -> np.ndarray:
+        with np.errstate(over="ignore", invalid="ignore"):
+            p = np.asarray(self.model.predict(X), dtype=float).reshape(-1)
+        if not np.all(np.isfinite(p)):
+            raise FloatingPointError(f"{self.kind} diverged (lr = {self.lr}): non-finite predictions")
+        return p
+
+    @property
+    def n_cells(self) -> int:
+        m = self.model
+        return int(m.n_cells if isinstance(m, FuzzyCMAC) else m.n_virtual)
+
+    @property
+    def n_adjustable(self) -> int:
+        """Numbers changed by learning (receptive fields are frozen, lr_rf = 0)."""
+        m = self.model
+        if isinstance(m, AlbusCMAC):
+            return m.n_virtual
+        if isinstance(m, FuzzyCMAC):
+            return int(m.consequents.size)
+        return m.n_virtual * (m.n_outputs + 1)       # w_m and w_sigma per cell
+
+
+def _cmac_levels(budget: int, n_layers: int, low: np.ndarray, high: np.ndarray) -> AlbusCMAC:
+    """Albus CMAC whose virtual table is closest to ``budget`` cells (Δq_j proportional to the spans)."""
+    span = high - low
+    best, gap = None, math.inf
+    for levels in range(2, 400):
+        m = AlbusCMAC(span / levels, n_layers, low, high, clip=True)
+        if abs(m.n_virtual - budget) < gap:
+            best, gap = m, abs(m.n_virtual - budget)
+        if m.n_virtual > budget:
+            break
+    assert best is not None
+    return best
+
+
+def _make_model(kind: str, budget: int, seed: int, *, lr: float, width: float,
+                s: LowLevelSettings | None = None) -> _Net:
+    """The one place that builds a model: ``kind`` with ``budget`` memory cells; ``width`` is the receptive-field
+    width (HCFCMAC, FCMAC) or the generalisation N_l (CMAC)."""
+    s = S if s is None else s
+    low, high = domain()
+    m = int(round(math.sqrt(budget)))
+    if kind == "HCFCMAC":
+        net = HCFCMAC(m, low, high, phi=s.phi, neighbourhood=s.neighbourhood, width=width, clip=True,
+                      init_bins=s.init_bins_factor * m)
+    elif kind == "FCMAC":
+        net = FuzzyCMAC(m, low, high, width=width, clip=True)
+    elif kind == "CMAC":
+        net = _cmac_levels(budget, int(width), low, high)
+    else:
+        raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
+    return _Net(net, kind, lr, s.epochs, seed)
+
+
+def _budget(s: LowLevelSettings) -> int:
+    return s.cells_per_dim ** 2
+
+
+def _grid(kind: str, s: LowLevelSettings) -> list[tuple[float, float]]:
+    widths = s.layers_grid if kind == "CMAC" else s.width_grid
+    return [(lr, float(w)) for lr in s.lr_grid for w in widths]
+
+
+def _rmse_deg(y: np.ndarray, p: np.ndarray) -> float:
+    return float(np.degrees(np.sqrt(np.mean((y - p) ** 2))))
+
+
+def _fit_pair(kind: str, seed: int, train: dict[str, np.ndarray], lr: float, width: float,
+              s: LowLevelSettings) -> list[_Net]:
+    return [_make_model(kind, _budget(s), seed + 7919 * j, lr=lr, width=width, s=s).fit(train["X"], train["Y"][:, j])
+            for j in range(2)]
+
+
+def untrained_pair(seed: int, train: dict[str, np.ndarray], lr: float, width: float,
+                   s: LowLevelSettings) -> list[_Net]:
+    """HCFCMAC pair with its quantisation built on the training inputs (eqs 4.8-4.15) but no learning
+    (zero weights): the reference for 'learning reduces the error'."""
+    nets = []
+    for j in range(2):
+        net = _make_model("HCFCMAC", _budget(s), seed + 7919 * j, lr=lr, width=width, s=s)
+        net.model.fit_quantisation(train["X"], train["Y"][:, j])
+        nets.append(net)
+    return nets
+
+
+@lru_cache(maxsize=4)
+def _sweep(s: LowLevelSettings) -> pd.DataFrame:
+    """Validation RMSE (mean of hip and knee, deg) of every (lr, width) per model; inf if it diverged."""
+    train = sample_paths(s.n_train_paths, s.samples_per_path, s.sweep_seed)
+    val = sample_paths(s.n_test_paths, s.test_samples_per_path, s.sweep_seed + 1)
+    rows = []
+    for kind in KINDS:
+        for lr, w in _grid(kind, s):
+            try:
+                nets = _fit_pair(kind, s.sweep_seed, train, lr, w, s)
+                score = float(np.mean([_rmse_deg(val["Y"][:, j], nets[j].predict(val["X"])) for j in range(2)]))
+            except FloatingPointError:
+                score = math.inf
+            rows.append({"model": kind, "lr": lr, "width" if kind != "CMAC" else "N_l": w,
+                         "validation RMSE (deg)": score})
+    return pd.DataFrame(rows)
+
+
+def sweep(s: LowLevelSettings | None = None) -> pd.DataFrame:
+    """The hyper-parameter sweep (cached), one row per model and setting."""
+    return _sweep(S if s is None else s).copy()
+
+
+def chosen(s: LowLevelSettings | None = None) -> dict[str, tuple[float, float]]:
+    """(lr, width) with the lowest validation RMSE per model."""
+    df = _sweep(S if s is None else s)
+    out = {}
+    for kind, sub in df.groupby("model"):
+        best = sub.loc[sub["validation RMSE (deg)"].idxmin()]
+        w = best["N_l"] if kind == "CMAC" else best["width"]
+        if not np.isfinite(best["validation RMSE (deg)"]):
+            raise FloatingPointError(f"every {kind} setting of the sweep diverged")
+        out[str(kind)] = (float(best["lr"]), float(w))
+    return out
+
+
+# ============================================================================ plan and example step
+
+def example_step() -> gait.StepReference:
+    """The one step of Figs 6.16-6.17 (the §6.3.1.2.2 example of the gait page)."""
+    return ch06_gait.example_step()
+
+
+def plan_steps(s: LowLevelSettings | None = None) -> dict[str, Any]:
+    """The Table 6.1-like plan of the gait page (lowest of ``plan_seeds`` planner seeds with a success)."""
+    s = S if s is None else s
+    runs = ch06_gait.plans(tuple(range(s.plan_seeds)))
+    r = ch06_gait.first_plan(runs)
+    return {"seed": int(r["seed"]), "steps": r["steps"], "reference": ch06_gait.plan_to_reference(r["steps"])}
+
+
+def _plan_inputs(ref: gait.PlanReference) -> np.ndarray:
+    return np.concatenate([st.foot for st in ref.steps])
+
+
+# ============================================================================ one seed
+
+def _errors(nets: list[_Net], data: dict[str, np.ndarray]) -> dict[str, Any]:
+    P = np.stack([n.predict(data["X"]) for n in nets], axis=1)
+    foot = foot_from_joints(data["theta1"], P)
+    fe = np.linalg.norm(foot - data["X"], axis=1) * 1000.0
+    return {"pred": P, "hip": _rmse_deg(data["Y"][:, 0], P[:, 0]), "knee": _rmse_deg(data["Y"][:, 1], P[:, 1]),
+            "foot_mean": float(fe.mean()), "foot_max": float(fe.max()), "foot_err": fe}
+
+
+def _step_data(X: np.ndarray) -> dict[str, np.ndarray]:
+    X = np.asarray(X, dtype=float).copy()
+    X[:, 1] = np.maximum(X[:, 1], 0.0)
+    t1, Y = joint_targets(X)
+    return {"X": X, "Y": Y, "theta1": t1}
+
+
+def run_seed(seed: int, s: LowLevelSettings, hyper: dict[str, tuple[float, float]], ex_X: np.ndarray,
+             plan_X: np.ndarray) -> dict[str, Any]:
+    """Train the three model pairs on seed ``seed``'s data; errors on the held-out test paths, the example step
+    and the plan (with the predictions needed by the figures)."""
+    train = sample_paths(s.n_train_paths, s.samples_per_path, seed)
+    test = sample_paths(s.n_test_paths, s.test_samples_per_path, 100_000 + seed)
+    ex, pl = _step_data(ex_X), _step_data(plan_X)
+    out: dict[str, Any] = {"seed": seed}
+    for kind in KINDS:
+        lr, w = hyper[kind]
+        nets = _fit_pair(kind, seed, train, lr, w, s)
+        te = _errors(nets, test)
+        untrained = _errors(untrained_pair(seed, train, lr, w, s), test) if kind == "HCFCMAC" else None
+        out[kind] = {"test": {k: v for k, v in te.items() if k not in ("pred", "foot_err")},
+                     "example": _errors(nets, ex), "plan": _errors(nets, pl),
+                     "cells": nets[0].n_cells, "adjustable": nets[0].n_adjustable,
+                     "untrained_rmse": None if untrained is None else (untrained["hip"], untrained["knee"])}
+    return out
+
+
+@lru_cache(maxsize=4)
+def _ensemble(seeds: tuple[int, ...], s: LowLevelSettings) -> tuple[dict[str, Any], ...]:
+    hyper = chosen(s)
+    ex_X = example_step().foot
+    plan_X = _plan_inputs(plan_steps(s)["reference"])
+    return tuple(map_seeds(run_seed, seeds, s, hyper, ex_X, plan_X))
+
+
+def ensemble(seeds: Sequence[int] | None = None) -> tuple[dict[str, Any], ...]:
+    """Per-seed results of :func:`run_seed` (cached)."""
+    return _ensemble(_seeds(seeds), S)
+
+
+def error_long(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """One row per seed and model: test RMSE hip/knee (deg), test foot error mean/max (mm), example-step and
+    plan errors."""
+    rows = []
+    for r in runs:
+        for kind in KINDS:
+            d = r[kind]
+            rows.append({"seed": r["seed"], "model": kind, "cells": d["cells"], "adjustable": d["adjustable"],
+                         "hip RMSE (deg)": d["test"]["hip"], "knee RMSE (deg)": d["test"]["knee"],
+                         "foot mean (mm)": d["test"]["foot_mean"], "foot max (mm)": d["test"]["foot_max"],
+                         "Fig 6.17 step foot max (mm)": d["example"]["foot_max"],
+                         "plan RMSE max joint (deg)": _plan_joint_rmse(r, kind)["max"]})
+    return pd.DataFrame(rows)
+
+
+METRICS = ("hip RMSE (deg)", "knee RMSE (deg)", "foot mean (mm)", "foot max (mm)")
+
+
+def summary_table(long: pd.DataFrame) -> pd.DataFrame:
+    """Median [min, max] over seeds per model and metric."""
+    out = {}
+    for kind, sub in long.groupby("model", sort=False):
+        row = {"cells": int(sub["cells"].iloc[0]), "adjustable numbers": int(sub["adjustable"].iloc[0])}
+        for m in METRICS + ("Fig 6.17 step foot max (mm)", "plan RMSE max joint (deg)"):
+            row[m] = f"{sub[m].median():.3g} [{sub[m].min():.3g}, {sub[m].max():.3g}]"
+        out[kind] = row
+    df = pd.DataFrame(out).T
+    df.index.name = "model (median [min, max] over seeds)"
+    return df
+
+
+# ============================================================================ statistics
+
+def min_seeds_for(alpha: float, one_sided: bool) -> int:
+    """Smallest n for which the exact signed-rank test can give p < alpha (all differences of one sign)."""
+    for n in range(1, 64):
+        if (1 if one_sided else 2) * 0.5 ** n < alpha:
+            return n
+    return 64
+
+
+def signed_rank(d: np.ndarray, alternative: str = "two-sided") -> dict[str, float]:
+    """Wilcoxon signed-rank test of the paired differences ``d``: p, rank-biserial r = (W+ − W−)/(W+ + W−),
+    median difference, and the count of negative differences."""
+    d = np.asarray(d, dtype=float)
+    if not np.all(np.isfinite(d)):
+        raise ValueError("differences must be finite")
+    nz = d[d != 0]
+    if nz.size == 0:
+        return {"n": d.size, "p": 1.0, "r": 0.0, "median": 0.0, "negative": 0}
+    ranks = stats.rankdata(np.abs(nz))
+    wp, wm = ranks[nz > 0].sum(), ranks[nz < 0].sum()
+    p = float(stats.wilcoxon(nz, alternative=alternative).pvalue)
+    return {"n": int(d.size), "p": p, "r": float((wp - wm) / (wp + wm)), "median": float(np.median(d)),
+            "negative": int((d < 0).sum())}
+
+
+def comparison_table(long: pd.DataFrame, alpha: float | None = None) -> pd.DataFrame:
+    """Paired two-sided signed-rank tests HCFCMAC − baseline per metric across seeds."""
+    alpha = S.alpha if alpha is None else alpha
+    piv = {m: long.pivot(index="seed", columns="model", values=m) for m in METRICS}
+    rows = []
+    for base in ("FCMAC", "CMAC"):
+        for m in METRICS:
+            t = signed_rank((piv[m]["HCFCMAC"] - piv[m][base]).to_numpy())
+            n = t["n"]
+            if t["p"] < alpha:
+                verdict = "HCFCMAC lower" if t["median"] < 0 else f"{base} lower"
+            elif n < min_seeds_for(alpha, one_sided=False):
+                verdict = f"undecided: < {min_seeds_for(alpha, False)} seeds"
+            else:
+                verdict = "no significant difference"
+            rows.append({"comparison": f"HCFCMAC − {base}", "metric": m, "seeds": n,
+                         "median difference": t["median"], "HCFCMAC lower in": f"{t['negative']}/{n}",
+                         "p (two-sided)": t["p"], "rank-biserial r": t["r"], "result": verdict})
+    return pd.DataFrame(rows)
+
+
+def threshold_verdict(values: np.ndarray, threshold: float, what: str, seeds: tuple[int, ...],
+                      alpha: float | None = None) -> tuple[str, str]:
+    """Verdict and reason for 'values stay below threshold', by one-sided signed-rank tests of values − threshold."""
+    alpha = S.alpha if alpha is None else alpha
+    v = np.asarray(values, dtype=float)
+    below = signed_rank(v - threshold, alternative="less")
+    above = signed_rank(v - threshold, alternative="greater")
+    n_need = min_seeds_for(alpha, one_sided=True)
+    core = (f"{what}: median {np.median(v):.3g}, max {v.max():.3g} vs threshold {threshold:.3g}; below in "
+            f"{int((v < threshold).sum())}/{v.size} seeds; one-sided signed-rank p(below) = {below['p']:.3g}, "
+            f"p(above) = {above['p']:.3g}")
+    if below["p"] < alpha:
+        return repro.QUAL_YES, core
+    if above["p"] < alpha:
+        return repro.QUAL_NO, core
+    if v.size < n_need:
+        return repro.INCONCLUSIVE, (f"{core}; with {v.size} seeds the exact one-sided test cannot reach "
+                                    f"p < {alpha}: at least {n_need} seeds (full mode runs {SETTINGS.full.seeds})")
+    return repro.INCONCLUSIVE, f"{core}; the seeds straddle the threshold (more seeds or a clearer margin needed)"
+
+
+# ============================================================================ figures
+
+def _plan_joint_rmse(r: dict[str, Any], kind: str, ref: gait.PlanReference | None = None) -> dict[str, float]:
+    """RMSE (deg) of the learned swing angles over the plan, per leg joint, during that leg's swing phases."""
+    ref = plan_steps()["reference"] if ref is None else ref
+    P = r[kind]["plan"]["pred"]
+    n = len(ref.steps[0].t)
+    out = {}
+    for leg in ("left", "right"):
+        for j, jn in enumerate(JOINTS):
+            err = []
+            for k, sw in enumerate(ref.swing_leg):
+                if sw == leg:
+                    want = ref.steps[k].joints[f"swing_{jn}"]
+                    err.append(P[k * n:(k + 1) * n, j] - want)
+            out[f"{leg}_{jn}"] = _rmse_deg(np.concatenate(err), 0.0) if err else float("nan")
+    out["max"] = float(np.nanmax(list(out.values())))
+    return out
+
+
+@register("fig6.16", kind="figure", chapter=6, title="Swing-leg hip and knee angles of one step: IK vs HCFCMAC")
+def fig6_16(seeds=None) -> Result:
+    seeds = _seeds(seeds)
+    runs = ensemble(seeds)
+    ref = example_step()
+    tau = ref.t / ref.t[-1]
+    fig, ax = plotting.subplots(figsize=(6.8, 3.6))
+    want = np.degrees(np.stack([ref.joints["swing_hip"], ref.joints["swing_knee"]], axis=1))
+    for j, (jn, c) in enumerate(zip(JOINTS, ("tab:red", "tab:green"))):
+        ax.plot(tau, want[:, j], "-", color="tab:blue", lw=2.4, label="desired (IK)" if j == 0 else None)
+        for i, r in enumerate(runs):
+            ax.plot(tau, np.degrees(r["HCFCMAC"]["example"]["pred"][:, j]), "--" if i == 0 else "-", color=c,
+                    lw=1.4 if i == 0 else 0.6, alpha=1.0 if i == 0 else 0.5,
+                    label=f"HCFCMAC {jn} (seed {r['seed']}; thin: other seeds)" if i == 0 else None)
+    ax.set_xlabel("phase of the step t/T (-)")
+    ax.set_ylabel("swing-leg joint angle (deg, flexion +)")
+    ax.legend(fontsize=7)
+    long = error_long(runs)
+    hc = long[long["model"] == "HCFCMAC"]
+    worst = np.maximum(hc["hip RMSE (deg)"], hc["knee RMSE (deg)"]).to_numpy()
+    verdict, detail = threshold_verdict(worst, S.fit_threshold_deg,
+                                        "larger of hip/knee test RMSE of HCFCMAC (deg)", seeds)
+    untr = np.array([r["HCFCMAC"]["untrained_rmse"] for r in runs])
+    val = Value("fig6.16.hcfcmac_fits_ik", verdict == repro.QUAL_YES if verdict != repro.INCONCLUSIVE else None,
+                seeds=seeds, verdict=verdict,
+                reason=detail if verdict == repro.INCONCLUSIVE else "",
+                detail=f"{detail}; held-out test paths ({S.n_test_paths} per seed × {S.test_samples_per_path} θ1); "
+                       f"an untrained HCFCMAC has RMSE {np.median(untr[:, 0]):.1f}° (hip), "
+                       f"{np.median(untr[:, 1]):.1f}° (knee)")
+    return Result(plotting.stamp(fig, seeds=list(seeds)), values=[val], extras={"long": long})
+
+
+@register("fig6.17", kind="figure", chapter=6, title="Swing-foot path of one step rebuilt from the HCFCMAC angles")
+def fig6_17(seeds=None) -> Result:
+    seeds = _seeds(seeds)
+    runs = ensemble(seeds)
+    ref = example_step()
+    tau = ref.t / ref.t[-1]
+    data = _step_data(ref.foot)
+    fig, axes = plotting.subplots(1, 2, figsize=(10, 3.4))
+    axes[0].plot(*ref.foot.T, "-", color="tab:blue", lw=2.4, label="planned (spline)")
+    for i, r in enumerate(runs):
+        foot = foot_from_joints(data["theta1"], r["HCFCMAC"]["example"]["pred"])
+        axes[0].plot(*foot.T, "--" if i == 0 else "-", color="tab:red", lw=1.4 if i == 0 else 0.6,
+                     alpha=1.0 if i == 0 else 0.5, label=f"FK of HCFCMAC angles (seed {r['seed']})" if i == 0 else None)
+        axes[1].plot(tau, r["HCFCMAC"]["example"]["foot_err"], color="tab:red", lw=1.4 if i == 0 else 0.6,
+                     alpha=1.0 if i == 0 else 0.5)
+    h = ch06_gait.S.example_height
+    thr = S.foot_threshold_fraction * h * 1000
+    axes[1].axhline(thr, color="k", ls=":", lw=1, label=f"criterion: {S.foot_threshold_fraction:g} × h_max")
+    axes[0].set(xlabel="swing-foot x relative to the stance foot (m)", ylabel="swing-foot height (m)")
+    axes[0].set_aspect("equal")
+    axes[1].set(xlabel="phase of the step t/T (-)", ylabel="foot-position error (mm)")
+    axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7)
+    mx = np.array([r["HCFCMAC"]["example"]["foot_max"] for r in runs])
+    mean = np.array([r["HCFCMAC"]["example"]["foot_mean"] for r in runs])
+    verdict, detail = threshold_verdict(mx, thr, "max foot error along the Fig 6.17 step (mm)", seeds)
+    val = Value("fig6.17.trajectory_from_hcfcmac",
+                verdict == repro.QUAL_YES if verdict != repro.INCONCLUSIVE else None, seeds=seeds, verdict=verdict,
+                reason=detail if verdict == repro.INCONCLUSIVE else "",
+                detail=f"{detail}; mean error median {np.median(mean):.2f} mm (L_s = {ch06_gait.S.example_length} m, "
+                       f"h_max = {h} m)")
+    return Result(plotting.stamp(fig, seeds=list(seeds)), values=[val])
+
+
+_SEQ_FIGS = {"fig6.18": ("left", "hip"), "fig6.19": ("left", "knee"), "fig6.20": ("right", "hip"),
+             "fig6.21": ("right", "knee")}
+
+
+def sequence_figure(leg: str, joint: str, seeds=None) -> tuple[Figure, dict[str, Any]]:
+    seeds = _seeds(seeds)
+    runs = ensemble(seeds)
+    pl = plan_steps()
+    ref = pl["reference"]
+    n = len(ref.steps[0].t)
+    j = JOINTS.index(joint)
+    lj = ref.leg_joints()[f"{leg}_{joint}"]
+    fig, ax = plotting.subplots(figsize=(7.5, 3.0))
+    for k, sw in enumerate(ref.swing_leg):
+        sl = slice(k * n, (k + 1) * n)
+        t = ref.steps[k].t + ref.t0[k]
+        if sw == leg:
+            ax.plot(t, np.degrees(lj[sl]), "-", color="tab:blue", lw=2.2, label="desired (IK), swing" if k < 2 else None)
+            for i, r in enumerate(runs):
+                ax.plot(t, np.degrees(r["HCFCMAC"]["plan"]["pred"][sl, j]), "--" if i == 0 else "-", color="tab:red",
+                        lw=1.3 if i == 0 else 0.6, alpha=1.0 if i == 0 else 0.5,
+                        label=f"HCFCMAC (seed {r['seed']}; thin: other seeds)" if (i == 0 and k < 2) else None)
+        else:
+            ax.plot(t, np.degrees(lj[sl]), "-", color="0.6", lw=1.4, label="stance leg (not learned)" if k < 2 else None)
+        ax.axvline(ref.t0[k], color="0.85", lw=0.8)
+    ax.set_xlabel("time over the planned steps (s)")
+    ax.set_ylabel(f"{leg} {joint} angle (deg, flexion +)")
+    ax.legend(fontsize=7)
+    ax.set_title(f"plan of planner seed {pl['seed']}: {len(ref.steps)} steps, left leg swings first", fontsize=9)
+    rm = np.array([_plan_joint_rmse(r, "HCFCMAC", ref)[f"{leg}_{joint}"] for r in runs])
+    return plotting.stamp(fig, seeds=list(seeds)), {"rmse": rm}
+
+
+def _make_seq_fig(fid: str):
+    leg, joint = _SEQ_FIGS[fid]
+
+    def f(seeds=None) -> Result:
+        fig, extras = sequence_figure(leg, joint, seeds)
+        values = []
+        if fid == "fig6.18":
+            sd = _seeds(seeds)
+            runs = ensemble(sd)
+            worst = np.array([_plan_joint_rmse(r, "HCFCMAC")["max"] for r in runs])
+            verdict, detail = threshold_verdict(worst, S.fit_threshold_deg,
+                                                "largest RMSE of the four leg joints over the plan's swing phases "
+                                                "(deg)", sd)
+            values.append(Value("fig6.18.sequence_approximation",
+                                verdict == repro.QUAL_YES if verdict != repro.INCONCLUSIVE else None, seeds=sd,
+                                verdict=verdict, reason=detail if verdict == repro.INCONCLUSIVE else "",
+                                detail=f"{detail}; plan of planner seed {plan_steps()['seed']} (gait page); the "
+                                       "stance-leg angles are not learned (stance law)"))
+        return Result(fig, values=values, extras=extras)
+
+    f.__name__ = f.__qualname__ = fid.replace(".", "_")
+    return f
+
+
+for _fid, (_leg, _joint) in _SEQ_FIGS.items():
+    register(_fid, kind="figure", chapter=6, title=f"HCFCMAC approximation of the {_leg} {_joint} angle over the plan")(
+        _make_seq_fig(_fid))
+
+
+@register("tab6.x_lowlevel_errors", kind="table", chapter=6,
+          title="Joint and foot errors of HCFCMAC, FCMAC and CMAC at equal memory, with paired tests")
+def tab6_x_lowlevel_errors(seeds=None) -> Result:
+    seeds = _seeds(seeds)
+    long = error_long(ensemble(seeds))
+    return Result(summary_table(long), extras={"long": long, "tests": comparison_table(long),
+                                               "sweep": sweep(), "chosen": chosen()})
+
+
+# ============================================================================ tracking on the dynamic model
+
+@lru_cache(maxsize=2)
+def _robots(scale: float) -> tuple[FiveLinkBiped, FiveLinkBiped]:
+    p = BipedParams.rabbit()
+    plant = p.with_(**{k: getattr(p, k) * scale for k in ("m0", "m1", "m2", "I0", "I1", "I2")})
+    return FiveLinkBiped(p), FiveLinkBiped(plant)
+
+
+def learned_reference(step: gait.StepReference, pred: np.ndarray) -> np.ndarray:
+    """Model angles (n, 5) of a step with the swing leg from learned (hip, knee) (rad): θ4 = hip − θ3,
+    θ5 = θ4 − knee; stance leg and torso from the step reference."""
+    th = step.theta.copy()
+    th[:, 3] = pred[:, 0] - th[:, 2]
+    th[:, 4] = th[:, 3] - pred[:, 1]
+    return th
+
+
+def track_step(step: gait.StepReference, pred: np.ndarray, s: LowLevelSettings | None = None) -> dict[str, Any]:
+    """Computed-torque tracking of one single-support phase along the learned reference."""
+    s = S if s is None else s
+    nominal, plant = _robots(s.plant_mass_scale)
+    th_ref = learned_reference(step, pred)
+    jr = JointReference.from_samples(step.t, th_ref)
+    ctl = ComputedTorque(nominal, jr, omega_n=s.omega_n, zeta=s.zeta)
+    tr = plant.simulate(jr.pos(0.0), jr.vel(0.0), (0.0, float(step.t[-1])), torque=ctl, t_eval=step.t,
+                        rtol=s.track_rtol, atol=1e-9)
+    if len(tr.t) != len(step.t):
+        raise RuntimeError(f"tracking stopped early at t = {tr.t[-1]:.3f} s")
+    e = np.degrees(tr.theta - th_ref)
+    l1, l2 = legs()
+    foot = ik.forward_kinematics(tr.theta, l1, l2)["swing_foot"]
+    foot_learned = ik.forward_kinematics(th_ref, l1, l2)["swing_foot"]
+    return {"t": tr.t, "err_deg": e, "foot_err_mm": np.linalg.norm(foot - step.foot, axis=1) * 1000,
+            "foot_err_learned_mm": np.linalg.norm(foot_learned - step.foot, axis=1) * 1000}
+
+
+def tracking(seeds=None, s: LowLevelSettings | None = None) -> dict[str, Any]:
+    """Track the first ``track_steps`` plan steps with the HCFCMAC references of the first seed."""
+    s = S if s is None else s
+    seeds = _seeds(seeds, s)
+    r = _ensemble(seeds, s)[0]
+    ref = plan_steps(s)["reference"]
+    n = len(ref.steps[0].t)
+    K = min(s.track_steps, len(ref.steps))
+    out = []
+    for k in range(K):
+        res = track_step(ref.steps[k], r["HCFCMAC"]["plan"]["pred"][k * n:(k + 1) * n], s)
+        res["t0"] = float(ref.t0[k])
+        out.append(res)
+    E = np.concatenate([o["err_deg"] for o in out])
+    F = np.concatenate([o["foot_err_mm"] for o in out])
+    FL = np.concatenate([o["foot_err_learned_mm"] for o in out])
+    names = ("θ1 stance shank", "θ2 stance thigh", "θ3 torso", "θ4 swing thigh", "θ5 swing shank")
+    table = pd.DataFrame({"max |error| (deg)": np.abs(E).max(0), "RMS error (deg)": np.sqrt((E ** 2).mean(0))},
+                         index=list(names))
+    return {"steps": out, "seed": r["seed"], "table": table, "max_deg": float(np.abs(E).max()),
+            "rms_deg": float(np.sqrt((E ** 2).mean())), "foot_max_mm": float(F.max()), "foot_mean_mm": float(F.mean()),
+            "foot_learned_max_mm": float(FL.max()), "n_steps": K}
+
+
+@register("fig6.x_tracking", kind="figure", chapter=6,
+          title="Computed-torque tracking of the HCFCMAC references on the dynamic model")
+def fig6_x_tracking(seeds=None) -> Result:
+    seeds = _seeds(seeds)
+    tr = tracking(seeds)
+    fig, axes = plotting.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
+    names = ("θ1", "θ2", "θ3 torso", "θ4", "θ5")
+    for k, st in enumerate(tr["steps"]):
+        t = st["t"] + st["t0"]
+        for j in range(5):
+            axes[0].plot(t, st["err_deg"][:, j], color=f"C{j}", lw=1.2, label=names[j] if k == 0 else None)
+        axes[1].plot(t, st["foot_err_learned_mm"], color="tab:red", lw=1.0, ls="--",
+                     label="learned reference (FK), no dynamics" if k == 0 else None)
+        axes[1].plot(t, st["foot_err_mm"], color="k", lw=1.2, label="simulated robot" if k == 0 else None)
+        for a in axes:
+            a.axvline(st["t0"], color="0.85", lw=0.8)
+    axes[0].set_ylabel("θ − θ_ref (deg)")
+    axes[1].set_ylabel("swing-foot error vs plan (mm)")
+    axes[1].set_xlabel("time over the tracked plan steps (s)")
+    axes[0].legend(fontsize=7, ncol=5)
+    axes[1].legend(fontsize=7)
+    axes[0].set_title(f"ω_n = {S.omega_n:g} rad/s, ζ = {S.zeta:g}; plant masses × {S.plant_mass_scale:g}; "
+                      f"HCFCMAC seed {tr['seed']}", fontsize=9)
+    return Result(plotting.stamp(fig, seeds=[tr["seed"]]), extras=tr)
