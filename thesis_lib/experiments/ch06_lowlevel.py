@@ -26,6 +26,7 @@ sample count, no θ1 range and no error figure for this section (inventory C20);
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -78,11 +79,14 @@ class LowLevelSettings:
     zeta: float = 1.0
     plant_mass_scale: float = 1.1      # plant masses/inertias relative to the controller's model
     track_rtol: float = 1e-7
+    budget_cells_per_dim: tuple[int, ...] = (8, 12, 16, 24)   # memory-budget study (hyper-parameters of the sweep)
+    budget_seeds: int = 3
 
 
 SETTINGS = config.Scale(
     quick=LowLevelSettings(seeds=3, n_train_paths=30, n_test_paths=20, epochs=8, lr_grid=(0.25, 1.0),
-                           width_grid=(0.5, 1.0), layers_grid=(4, 8), track_steps=1),
+                           width_grid=(0.5, 1.0), layers_grid=(4, 8), track_steps=1,
+                           budget_cells_per_dim=(8, 16), budget_seeds=1),
     full=LowLevelSettings(),
 )
 S = SETTINGS.current
@@ -252,22 +256,28 @@ def untrained_pair(seed: int, train: dict[str, np.ndarray], lr: float, width: fl
     return nets
 
 
-@lru_cache(maxsize=4)
-def _sweep(s: LowLevelSettings) -> pd.DataFrame:
-    """Validation RMSE (mean of hip and knee, deg) of every (lr, width) per model; inf if it diverged."""
+def _configs(s: LowLevelSettings) -> list[tuple[str, float, float]]:
+    return [(kind, lr, w) for kind in KINDS for lr, w in _grid(kind, s)]
+
+
+def _sweep_one(index: int, s: LowLevelSettings) -> dict[str, Any]:
+    """Validation score of sweep configuration ``index`` (data drawn from ``s.sweep_seed`` only)."""
+    kind, lr, w = _configs(s)[index]
     train = sample_paths(s.n_train_paths, s.samples_per_path, s.sweep_seed)
     val = sample_paths(s.n_test_paths, s.test_samples_per_path, s.sweep_seed + 1)
-    rows = []
-    for kind in KINDS:
-        for lr, w in _grid(kind, s):
-            try:
-                nets = _fit_pair(kind, s.sweep_seed, train, lr, w, s)
-                score = float(np.mean([_rmse_deg(val["Y"][:, j], nets[j].predict(val["X"])) for j in range(2)]))
-            except FloatingPointError:
-                score = math.inf
-            rows.append({"model": kind, "lr": lr, "width" if kind != "CMAC" else "N_l": w,
-                         "validation RMSE (deg)": score})
-    return pd.DataFrame(rows)
+    try:
+        nets = _fit_pair(kind, s.sweep_seed, train, lr, w, s)
+        score = float(np.mean([_rmse_deg(val["Y"][:, j], nets[j].predict(val["X"])) for j in range(2)]))
+    except FloatingPointError:
+        score = math.inf
+    return {"model": kind, "lr": lr, "width (HCFCMAC/FCMAC) or N_l (CMAC)": w, "validation RMSE (deg)": score}
+
+
+@lru_cache(maxsize=4)
+def _sweep(s: LowLevelSettings) -> pd.DataFrame:
+    """Validation RMSE (mean of hip and knee, deg) of every (lr, width) per model; inf if it diverged.
+    The configurations run in parallel like seeds (each one's randomness comes from ``s.sweep_seed``)."""
+    return pd.DataFrame(map_seeds(_sweep_one, range(len(_configs(s))), s))
 
 
 def sweep(s: LowLevelSettings | None = None) -> pd.DataFrame:
@@ -281,7 +291,7 @@ def chosen(s: LowLevelSettings | None = None) -> dict[str, tuple[float, float]]:
     out = {}
     for kind, sub in df.groupby("model"):
         best = sub.loc[sub["validation RMSE (deg)"].idxmin()]
-        w = best["N_l"] if kind == "CMAC" else best["width"]
+        w = best["width (HCFCMAC/FCMAC) or N_l (CMAC)"]
         if not np.isfinite(best["validation RMSE (deg)"]):
             raise FloatingPointError(f"every {kind} setting of the sweep diverged")
         out[str(kind)] = (float(best["lr"]), float(w))
@@ -309,12 +319,22 @@ def _plan_inputs(ref: gait.PlanReference) -> np.ndarray:
 
 # ============================================================================ one seed
 
-def _errors(nets: list[_Net], data: dict[str, np.ndarray]) -> dict[str, Any]:
+def _errors(nets: list[_Net], data: dict[str, np.ndarray], train_X: np.ndarray | None = None) -> dict[str, Any]:
+    """Errors of a (hip, knee) pair on ``data``; with ``train_X`` also the knee RMSE of the 10 % of points
+    farthest from any training input (distance in domain-normalised coordinates) and of the rest."""
     P = np.stack([n.predict(data["X"]) for n in nets], axis=1)
     foot = foot_from_joints(data["theta1"], P)
     fe = np.linalg.norm(foot - data["X"], axis=1) * 1000.0
-    return {"pred": P, "hip": _rmse_deg(data["Y"][:, 0], P[:, 0]), "knee": _rmse_deg(data["Y"][:, 1], P[:, 1]),
-            "foot_mean": float(fe.mean()), "foot_max": float(fe.max()), "foot_err": fe}
+    out = {"pred": P, "hip": _rmse_deg(data["Y"][:, 0], P[:, 0]), "knee": _rmse_deg(data["Y"][:, 1], P[:, 1]),
+           "foot_mean": float(fe.mean()), "foot_max": float(fe.max()), "foot_err": fe}
+    if train_X is not None:
+        lo, hi = domain()
+        z, zt = (data["X"] - lo) / (hi - lo), (train_X - lo) / (hi - lo)
+        dist = np.sqrt(((z[:, None, :] - zt[None, :, :]) ** 2).sum(-1)).min(axis=1)
+        far = dist >= np.quantile(dist, 0.9)
+        out["knee_far"] = _rmse_deg(data["Y"][far, 1], P[far, 1])
+        out["knee_near"] = _rmse_deg(data["Y"][~far, 1], P[~far, 1])
+    return out
 
 
 def _step_data(X: np.ndarray) -> dict[str, np.ndarray]:
@@ -335,7 +355,7 @@ def run_seed(seed: int, s: LowLevelSettings, hyper: dict[str, tuple[float, float
     for kind in KINDS:
         lr, w = hyper[kind]
         nets = _fit_pair(kind, seed, train, lr, w, s)
-        te = _errors(nets, test)
+        te = _errors(nets, test, train["X"])
         untrained = _errors(untrained_pair(seed, train, lr, w, s), test) if kind == "HCFCMAC" else None
         out[kind] = {"test": {k: v for k, v in te.items() if k not in ("pred", "foot_err")},
                      "example": _errors(nets, ex), "plan": _errors(nets, pl),
@@ -367,6 +387,8 @@ def error_long(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
             rows.append({"seed": r["seed"], "model": kind, "cells": d["cells"], "adjustable": d["adjustable"],
                          "hip RMSE (deg)": d["test"]["hip"], "knee RMSE (deg)": d["test"]["knee"],
                          "foot mean (mm)": d["test"]["foot_mean"], "foot max (mm)": d["test"]["foot_max"],
+                         "knee RMSE, 10 % farthest from training (deg)": d["test"]["knee_far"],
+                         "knee RMSE, other 90 % (deg)": d["test"]["knee_near"],
                          "Fig 6.17 step foot max (mm)": d["example"]["foot_max"],
                          "plan RMSE max joint (deg)": _plan_joint_rmse(r, kind)["max"]})
     return pd.DataFrame(rows)
@@ -380,7 +402,8 @@ def summary_table(long: pd.DataFrame) -> pd.DataFrame:
     out = {}
     for kind, sub in long.groupby("model", sort=False):
         row = {"cells": int(sub["cells"].iloc[0]), "adjustable numbers": int(sub["adjustable"].iloc[0])}
-        for m in METRICS + ("Fig 6.17 step foot max (mm)", "plan RMSE max joint (deg)"):
+        for m in METRICS + ("knee RMSE, 10 % farthest from training (deg)", "knee RMSE, other 90 % (deg)",
+                            "Fig 6.17 step foot max (mm)", "plan RMSE max joint (deg)"):
             row[m] = f"{sub[m].median():.3g} [{sub[m].min():.3g}, {sub[m].max():.3g}]"
         out[kind] = row
     df = pd.DataFrame(out).T
@@ -611,6 +634,38 @@ def tab6_x_lowlevel_errors(seeds=None) -> Result:
     long = error_long(ensemble(seeds))
     return Result(summary_table(long), extras={"long": long, "tests": comparison_table(long),
                                                "sweep": sweep(), "chosen": chosen()})
+
+
+def _budget_seed(seed: int, s: LowLevelSettings, hyper: dict[str, tuple[float, float]]) -> list[dict[str, Any]]:
+    train = sample_paths(s.n_train_paths, s.samples_per_path, seed)
+    test = sample_paths(s.n_test_paths, s.test_samples_per_path, 100_000 + seed)
+    rows = []
+    for m in s.budget_cells_per_dim:
+        sb = dataclasses.replace(s, cells_per_dim=int(m))
+        for kind in KINDS:
+            nets = _fit_pair(kind, seed, train, *hyper[kind], sb)
+            e = _errors(nets, test)
+            rows.append({"seed": seed, "budget (cells per input)": int(m), "model": kind, "cells": nets[0].n_cells, "adjustable": nets[0].n_adjustable,
+                         "hip RMSE (deg)": e["hip"], "knee RMSE (deg)": e["knee"], "foot mean (mm)": e["foot_mean"]})
+    return rows
+
+
+@lru_cache(maxsize=2)
+def _budget_study(seeds: tuple[int, ...], s: LowLevelSettings) -> pd.DataFrame:
+    hyper = chosen(s)
+    return pd.DataFrame([r for rows in map_seeds(_budget_seed, seeds, s, hyper) for r in rows])
+
+
+@register("tab6.x_lowlevel_budgets", kind="table", chapter=6,
+          title="Test errors of the three models at several memory budgets")
+def tab6_x_lowlevel_budgets(seeds=None) -> Result:
+    """Median over ``budget_seeds`` seeds of the test errors per budget (cells) and model; the learning rates
+    and widths are those the sweep chose at ``cells_per_dim``² cells."""
+    seeds = tuple(range(S.budget_seeds)) if seeds is None else _seeds(seeds)
+    long = _budget_study(seeds, S)
+    tab = long.groupby(["budget (cells per input)", "model"], sort=False)[
+        ["cells", "adjustable", "hip RMSE (deg)", "knee RMSE (deg)", "foot mean (mm)"]].median()
+    return Result(tab, extras={"long": long, "seeds": seeds})
 
 
 # ============================================================================ tracking on the dynamic model
