@@ -220,3 +220,49 @@
     of 6.2), so D/E are the swing leg (inventory C18)
   choice: 'pending: chapter 6 not yet reproduced'
   checked_in: ch06_biped_model.ipynb
+- where: §6.3.2 HCFCMAC settings (Figs 6.16-6.21)
+  printed: no cell count M̂, φ1/φ2, neighbourhood N, domain, learning rate, iterations or sample count (inventory C20)
+  problem: the approximation cannot be rerun as printed
+  choice: 'our settings, listed in the §6.3.2 page (LowLevelSettings in thesis_lib/experiments/ch06_lowlevel.py):
+    12 × 12 cells per network, φ1 = 0.5, N = 0.2 (the Table 4.3 value), domain P3x ∈ [−0.55, 0.55] m,
+    P3y ∈ [0, 0.175] m (the planner''s action ranges), online learning with shuffled passes; learning rate and
+    receptive-field width picked by a validation sweep (sweep(), chosen()) for HCFCMAC and for both baselines'
+  checked_in: ch06_biped_lowlevel.ipynb
+- where: §6.3.2 training samples ("θ1 within (θ1min, θ1max)")
+  printed: θ1 is chosen in an unstated interval; P3x is computed from it and P3y from the spline
+  problem: neither the limits, nor the number of samples, nor which steps (length, height) are learned is given;
+    for a fixed step the map θ1 → P3x is also not stated
+  choice: 'random swing steps with back/forward distance in [0.15, 0.55] m and height in [0.08, 0.175] m (the
+    planner''s ranges), θ1 uniform between its lift-off and landing values, x_hip = κ·P3x from the gait module''s
+    stance law, so that θ1 and the IK angles depend on (P3x, P3y) only and one pair of networks serves every step
+    of a plan (sample_paths, joint_targets; tests/test_biped_lowlevel.py checks that FK of the targets closes the
+    foot path and that the targets equal the gait reference)'
+  checked_in: ch06_biped_lowlevel.ipynb
+- where: Fig 6.17 (prose)
+  printed: '"trajectory approximation with CMAC"'
+  problem: the figure belongs to the HCFCMAC of Fig 6.16 (the caption says HCFCMAC)
+  choice: read as the HCFCMAC of Fig 6.16; the foot path is rebuilt by forward kinematics of the two learned angles
+    with the stance angle of the stance law (foot_from_joints)
+  checked_in: ch06_biped_lowlevel.ipynb
+- where: Figs 6.16-6.21 (no error figure)
+  printed: the approximation is called good; no error number, metric or criterion
+  problem: the claim cannot be judged as printed
+  choice: 'criteria stated before the runs: joint RMSE below 2° (the registry''s suggested threshold) and, for
+    Fig 6.17, maximum foot error below 10 % of the step height (12 mm); each judged across seeds by a one-sided
+    Wilcoxon signed-rank test (threshold_verdict); HCFCMAC vs FCMAC and CMAC at equal cells by paired two-sided
+    signed-rank tests with the rank-biserial effect size (comparison_table)'
+  checked_in: ch06_biped_lowlevel.ipynb
+- where: Figs 6.18-6.21 (stance phases)
+  printed: the HCFCMAC approximation of each leg's hip and knee over the whole step sequence
+  problem: the two networks learn the swing-leg angles; while a leg is in stance its angles follow the straight
+    stance leg and are not an output of the networks
+  choice: the learned curve is drawn for the swing phases only, the stance phases show the stance-law angles
+  checked_in: ch06_biped_lowlevel.ipynb
+- where: §6.3.2 joint tracking ("some control method")
+  printed: the tracking controller, its gains and the simulated plant are not given (inventory C16)
+  problem: the low-level tracking cannot be rerun as printed
+  choice: 'computed torque (ComputedTorque of robots/biped/control.py) with ω_n = 20 rad/s, ζ = 1 on the nominal RABBIT
+    model, driving a plant with 10 % heavier links along the HCFCMAC references; each single-support phase starts
+    on its reference because the double support is not modelled (track_step, tracking; tested in
+    tests/test_biped_lowlevel.py)'
+  checked_in: ch06_biped_lowlevel.ipynb

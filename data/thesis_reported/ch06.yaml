@@ -445,9 +445,10 @@
   source: Fig 6.16, §6.3.2
   kind: qualitative
   tolerance: null
-  note: 'No error figure is printed; suggested criterion: RMS error below 2 degrees on held-out θ1 samples, mean
-    over seeds. HCFCMAC hyper-parameters are not given [C20]; state the choice.'
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'No error figure is printed and no HCFCMAC setting is given [C20]. Judged in ch06_biped_lowlevel: the larger
+    of the hip and knee RMSE on held-out swing paths must lie below 2°, by a one-sided Wilcoxon signed-rank test
+    across seeds (thesis_lib.experiments.ch06_lowlevel.threshold_verdict); settings and the equal-memory comparison
+    with FCMAC and CMAC are on that page.'
 - id: fig6.17.trajectory_from_hcfcmac
   value: the swing-foot trajectory rebuilt from the HCFCMAC joint angles by forward kinematics follows the planned
     spline trajectory
@@ -455,9 +456,9 @@
   source: Fig 6.17, §6.3.2
   kind: qualitative
   tolerance: null
-  note: 'The prose says ''with CMAC'' for this figure; we read it as the HCFCMAC of Fig 6.16. Suggested metric:
-    max foot-position error in m.'
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'The prose says ''with CMAC'' for this figure; we read it as the HCFCMAC of Fig 6.16. Judged on the
+    Fig 6.17 step (L_s = 0.49 m, h_max = 0.12 m): the maximum foot-position error of the forward kinematics of the
+    learned angles must lie below 10 % of h_max (12 mm), by a one-sided signed-rank test across seeds.'
 - id: fig6.18.sequence_approximation
   value: over the planned multi-step sequence (left leg swinging first) the HCFCMAC outputs track the left/right
     hip and knee angle profiles
@@ -465,8 +466,9 @@
   source: Figs 6.18-6.21, §6.3.2
   kind: qualitative
   tolerance: null
-  note: One row covers the four panels (left hip, left knee, right hip, right knee).
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'One row covers the four panels (left hip, left knee, right hip, right knee). Judged on the plan of the
+    gait page: the largest of the four RMSEs over that leg''s swing phases must lie below 2°, by a one-sided
+    signed-rank test across seeds; stance phases are not network outputs.'
 - id: fig6.24.last_step_shorter
   value: once the obstacle is detected the last step before it is shorter than the preceding normal steps
   unit: ''

@@ -332,8 +332,9 @@ def _errors(nets: list[_Net], data: dict[str, np.ndarray], train_X: np.ndarray |
         z, zt = (data["X"] - lo) / (hi - lo), (train_X - lo) / (hi - lo)
         dist = np.sqrt(((z[:, None, :] - zt[None, :, :]) ** 2).sum(-1)).min(axis=1)
         far = dist >= np.quantile(dist, 0.9)
-        out["knee_far"] = _rmse_deg(data["Y"][far, 1], P[far, 1])
-        out["knee_near"] = _rmse_deg(data["Y"][~far, 1], P[~far, 1])
+        for j, jn in enumerate(JOINTS):
+            out[f"{jn}_far"] = _rmse_deg(data["Y"][far, j], P[far, j])
+            out[f"{jn}_near"] = _rmse_deg(data["Y"][~far, j], P[~far, j])
     return out
 
 
@@ -522,13 +523,18 @@ def fig6_16(seeds=None) -> Result:
     verdict, detail = threshold_verdict(worst, S.fit_threshold_deg,
                                         "larger of hip/knee test RMSE of HCFCMAC (deg)", seeds)
     untr = np.array([r["HCFCMAC"]["untrained_rmse"] for r in runs])
+    near = np.array([max(r["HCFCMAC"]["test"]["hip_near"], r["HCFCMAC"]["test"]["knee_near"]) for r in runs])
+    alt, alt_detail = threshold_verdict(near, S.fit_threshold_deg, "the same on the 90 % of test points nearest to "
+                                        "the training inputs", seeds)
     val = Value("fig6.16.hcfcmac_fits_ik", verdict == repro.QUAL_YES if verdict != repro.INCONCLUSIVE else None,
                 seeds=seeds, verdict=verdict,
                 reason=detail if verdict == repro.INCONCLUSIVE else "",
                 detail=f"{detail}; held-out test paths ({S.n_test_paths} per seed × {S.test_samples_per_path} θ1); "
                        f"an untrained HCFCMAC has RMSE {np.median(untr[:, 0]):.1f}° (hip), "
-                       f"{np.median(untr[:, 1]):.1f}° (knee)")
-    return Result(plotting.stamp(fig, seeds=list(seeds)), values=[val], extras={"long": long})
+                       f"{np.median(untr[:, 1]):.1f}° (knee). Other reading (edge of the training coverage left "
+                       f"out): {alt}; {alt_detail}")
+    return Result(plotting.stamp(fig, seeds=list(seeds)), values=[val],
+                  extras={"long": long, "other_reading": (alt, alt_detail)})
 
 
 @register("fig6.17", kind="figure", chapter=6, title="Swing-foot path of one step rebuilt from the HCFCMAC angles")
@@ -654,6 +660,12 @@ def _budget_seed(seed: int, s: LowLevelSettings, hyper: dict[str, tuple[float, f
 def _budget_study(seeds: tuple[int, ...], s: LowLevelSettings) -> pd.DataFrame:
     hyper = chosen(s)
     return pd.DataFrame([r for rows in map_seeds(_budget_seed, seeds, s, hyper) for r in rows])
+
+
+def budget_study(seeds: Sequence[int], s: LowLevelSettings | None = None) -> pd.DataFrame:
+    """Long table of test errors per seed, budget (``s.budget_cells_per_dim``) and model; the learning rates and
+    widths come from the sweep of ``s`` (at ``s.cells_per_dim``² cells)."""
+    return _budget_study(tuple(int(x) for x in seeds), S if s is None else s).copy()
 
 
 @register("tab6.x_lowlevel_budgets", kind="table", chapter=6,
