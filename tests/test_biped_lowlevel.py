@@ -54,14 +54,16 @@ def test_learning_reduces_the_error_by_a_large_factor(trained):
     train, test, nets = trained
     untrained = low.untrained_pair(0, train, *HYPER["HCFCMAC"], SMALL)
     for j in range(2):
-        e_learned = low._rmse_deg(test["Y"][:, j], nets[j].predict(test["X"]))
-        e_untrained = low._rmse_deg(test["Y"][:, j], untrained[j].predict(test["X"]))
+        e_learned = low._rmse_deg(test["Y"][:, j], low.predict(nets[j], test["X"]))
+        e_untrained = low._rmse_deg(test["Y"][:, j], low.predict(untrained[j], test["X"]))
         assert e_learned < e_untrained / 5, (j, e_learned, e_untrained)
 
 
 def test_equal_memory_budget():
     b = low._budget(SMALL)
-    cells = {k: low._make_model(k, b, 0, lr=1.0, width=w, s=SMALL).n_cells for k, (_, w) in HYPER.items()}
+    d = low.sample_paths(20, 15, 0)
+    cells = {k: low._make_model(k, b, 0, lr=1.0, width=w, s=SMALL).fit(d["X"], d["Y"][:, 0]).n_virtual_cells_
+             for k, (_, w) in HYPER.items()}
     assert cells["HCFCMAC"] == cells["FCMAC"] == b
     assert abs(cells["CMAC"] - b) <= 0.05 * b
 
@@ -82,7 +84,7 @@ def test_tracking_keeps_the_error_small_on_one_step(trained):
     within 2° of its reference and the swing foot within 5 mm of the learned reference's foot."""
     _, _, nets = trained
     step = low.example_step()
-    pred = np.stack([n.predict(np.maximum(step.foot, [-np.inf, 0.0])) for n in nets], axis=1)
+    pred = np.stack([low.predict(n, np.maximum(step.foot, [-np.inf, 0.0])) for n in nets], axis=1)
     res = low.track_step(step, pred, SMALL)
     assert np.all(np.isfinite(res["err_deg"]))
     assert np.max(np.abs(res["err_deg"])) < 2.0

@@ -157,72 +157,60 @@ def foot_from_joints(theta1: np.ndarray, hk: np.ndarray) -> np.ndarray:
 
 # ============================================================================ models
 
-class _Net:
-    """fit/predict adapter over today's CMAC API (one output). Replaced by the scikit-learn estimators of
-    ``thesis_lib.cmac`` once they land: only :func:`_make_model` builds models."""
-
-    def __init__(self, model: Any, kind: str, lr: float, epochs: int, seed: int) -> None:
-        self.model, self.kind, self.lr, self.epochs, self.seed = model, kind, lr, epochs, seed
-
-    def fit(self, X: np.ndarray, y: np.ndarray) -> _Net:
-        with np.errstate(over="ignore", invalid="ignore"):
-            self.model.fit(X, y, epochs=self.epochs, lr=self.lr, batch_size=1, shuffle=True, seed=self.seed)
-        return self
-
-    def predict(self, X: np.ndarray) -> np.ndarray:
-        with np.errstate(over="ignore", invalid="ignore"):
-            p = np.asarray(self.model.predict(X), dtype=float).reshape(-1)
-        if not np.all(np.isfinite(p)):
-            raise FloatingPointError(f"{self.kind} diverged (lr = {self.lr}): non-finite predictions")
-        return p
-
-    @property
-    def n_cells(self) -> int:
-        m = self.model
-        return int(m.n_cells if isinstance(m, FuzzyCMAC) else m.n_virtual)
-
-    @property
-    def n_adjustable(self) -> int:
-        """Numbers changed by learning (receptive fields are frozen, lr_rf = 0)."""
-        m = self.model
-        if isinstance(m, AlbusCMAC):
-            return m.n_virtual
-        if isinstance(m, FuzzyCMAC):
-            return int(m.consequents.size)
-        return m.n_virtual * (m.n_outputs + 1)       # w_m and w_sigma per cell
+def predict(model: Any, X: np.ndarray) -> np.ndarray:
+    """``model.predict(X)`` as a 1-D array; raises FloatingPointError if the model diverged."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        p = np.asarray(model.predict(X), dtype=float).reshape(-1)
+    if not np.all(np.isfinite(p)):
+        raise FloatingPointError(f"{type(model).__name__} diverged (lr = {model.lr}): non-finite predictions")
+    return p
 
 
-def _cmac_levels(budget: int, n_layers: int, low: np.ndarray, high: np.ndarray) -> AlbusCMAC:
-    """Albus CMAC whose virtual table is closest to ``budget`` cells (Δq_j proportional to the spans)."""
+def n_adjustable(model: Any) -> int:
+    """Numbers changed by learning with frozen receptive fields (lr_rf = 0): one weight per CMAC cell, the TSK
+    consequents of an FCMAC cell, w^m and w^σ of an HCFCMAC cell (``n_parameters_`` also counts the stored centres
+    and widths)."""
+    if isinstance(model, AlbusCMAC):
+        return model.n_virtual_cells_ * model.n_outputs_
+    if isinstance(model, FuzzyCMAC):
+        return int(model.consequents_.size)
+    return model.n_virtual_cells_ * (model.n_outputs_ + 1)
+
+
+def _cmac_levels(budget: int, n_layers: int, **kw: Any) -> AlbusCMAC:
+    """Albus CMAC (keywords ``kw`` incl. ``low``/``high``) whose virtual table is closest to ``budget`` cells
+    (Δq_j proportional to the spans)."""
+    low, high = np.asarray(kw["low"], dtype=float), np.asarray(kw["high"], dtype=float)
     span = high - low
     best, gap = None, math.inf
     for levels in range(2, 400):
-        m = AlbusCMAC(span / levels, n_layers, low, high, clip=True)
-        if abs(m.n_virtual - budget) < gap:
-            best, gap = m, abs(m.n_virtual - budget)
-        if m.n_virtual > budget:
+        m = AlbusCMAC(quant_step=span / levels, n_layers=n_layers, **kw)
+        n = m.initialize(len(low)).n_virtual_cells_
+        if abs(n - budget) < gap:
+            best, gap = m, abs(n - budget)
+        if n > budget:
             break
     assert best is not None
     return best
 
 
-def _make_model(kind: str, budget: int, seed: int, *, lr: float, width: float,
-                s: LowLevelSettings | None = None) -> _Net:
-    """The one place that builds a model: ``kind`` with ``budget`` memory cells; ``width`` is the receptive-field
-    width (HCFCMAC, FCMAC) or the generalisation N_l (CMAC)."""
+def _make_model(kind: str, budget: int, seed: int, *, lr: float, width: float, s: LowLevelSettings | None = None):
+    """The one place that builds a model (an unfitted scikit-learn estimator of :mod:`thesis_lib.cmac`):
+    ``kind`` with ``budget`` memory cells, online learning (batch size 1) for ``s.epochs`` shuffled passes;
+    ``width`` is the receptive-field width (HCFCMAC, FCMAC) or the generalisation N_l (CMAC)."""
     s = S if s is None else s
     low, high = domain()
     m = int(round(math.sqrt(budget)))
+    common = {"low": low, "high": high, "lr": lr, "epochs": s.epochs, "batch_size": 1, "shuffle": True,
+              "clip": True, "random_state": seed}
     if kind == "HCFCMAC":
-        net = HCFCMAC(m, low, high, phi=s.phi, neighbourhood=s.neighbourhood, width=width, clip=True,
-                      init_bins=s.init_bins_factor * m)
-    elif kind == "FCMAC":
-        net = FuzzyCMAC(m, low, high, width=width, clip=True)
-    elif kind == "CMAC":
-        net = _cmac_levels(budget, int(width), low, high)
-    else:
-        raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
-    return _Net(net, kind, lr, s.epochs, seed)
+        return HCFCMAC(n_clusters=m, phi=s.phi, neighbourhood=s.neighbourhood, width=width,
+                       init_bins=s.init_bins_factor * m, memory="dense", **common)
+    if kind == "FCMAC":
+        return FuzzyCMAC(n_mf=m, width=width, **common)
+    if kind == "CMAC":
+        return _cmac_levels(budget, int(width), memory="dense", **common)
+    raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
 
 
 def _budget(s: LowLevelSettings) -> int:
@@ -239,20 +227,22 @@ def _rmse_deg(y: np.ndarray, p: np.ndarray) -> float:
 
 
 def _fit_pair(kind: str, seed: int, train: dict[str, np.ndarray], lr: float, width: float,
-              s: LowLevelSettings) -> list[_Net]:
-    return [_make_model(kind, _budget(s), seed + 7919 * j, lr=lr, width=width, s=s).fit(train["X"], train["Y"][:, j])
-            for j in range(2)]
+              s: LowLevelSettings) -> list[Any]:
+    """Hip and knee networks of ``kind`` trained on ``train``."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return [_make_model(kind, _budget(s), seed + 7919 * j, lr=lr, width=width, s=s).fit(train["X"],
+                                                                                              train["Y"][:, j])
+                for j in range(2)]
 
 
 def untrained_pair(seed: int, train: dict[str, np.ndarray], lr: float, width: float,
-                   s: LowLevelSettings) -> list[_Net]:
+                   s: LowLevelSettings) -> list[Any]:
     """HCFCMAC pair with its quantisation built on the training inputs (eqs 4.8-4.15) but no learning
     (zero weights): the reference for 'learning reduces the error'."""
     nets = []
     for j in range(2):
         net = _make_model("HCFCMAC", _budget(s), seed + 7919 * j, lr=lr, width=width, s=s)
-        net.model.fit_quantisation(train["X"], train["Y"][:, j])
-        nets.append(net)
+        nets.append(net.fit_quantisation(train["X"], train["Y"][:, j]))
     return nets
 
 
@@ -267,7 +257,7 @@ def _sweep_one(index: int, s: LowLevelSettings) -> dict[str, Any]:
     val = sample_paths(s.n_test_paths, s.test_samples_per_path, s.sweep_seed + 1)
     try:
         nets = _fit_pair(kind, s.sweep_seed, train, lr, w, s)
-        score = float(np.mean([_rmse_deg(val["Y"][:, j], nets[j].predict(val["X"])) for j in range(2)]))
+        score = float(np.mean([_rmse_deg(val["Y"][:, j], predict(nets[j], val["X"])) for j in range(2)]))
     except FloatingPointError:
         score = math.inf
     return {"model": kind, "lr": lr, "width (HCFCMAC/FCMAC) or N_l (CMAC)": w, "validation RMSE (deg)": score}
@@ -319,10 +309,10 @@ def _plan_inputs(ref: gait.PlanReference) -> np.ndarray:
 
 # ============================================================================ one seed
 
-def _errors(nets: list[_Net], data: dict[str, np.ndarray], train_X: np.ndarray | None = None) -> dict[str, Any]:
+def _errors(nets: list[Any], data: dict[str, np.ndarray], train_X: np.ndarray | None = None) -> dict[str, Any]:
     """Errors of a (hip, knee) pair on ``data``; with ``train_X`` also the knee RMSE of the 10 % of points
     farthest from any training input (distance in domain-normalised coordinates) and of the rest."""
-    P = np.stack([n.predict(data["X"]) for n in nets], axis=1)
+    P = np.stack([predict(n, data["X"]) for n in nets], axis=1)
     foot = foot_from_joints(data["theta1"], P)
     fe = np.linalg.norm(foot - data["X"], axis=1) * 1000.0
     out = {"pred": P, "hip": _rmse_deg(data["Y"][:, 0], P[:, 0]), "knee": _rmse_deg(data["Y"][:, 1], P[:, 1]),
@@ -360,7 +350,8 @@ def run_seed(seed: int, s: LowLevelSettings, hyper: dict[str, tuple[float, float
         untrained = _errors(untrained_pair(seed, train, lr, w, s), test) if kind == "HCFCMAC" else None
         out[kind] = {"test": {k: v for k, v in te.items() if k not in ("pred", "foot_err")},
                      "example": _errors(nets, ex), "plan": _errors(nets, pl),
-                     "cells": nets[0].n_cells, "adjustable": nets[0].n_adjustable,
+                     "cells": nets[0].n_virtual_cells_, "adjustable": n_adjustable(nets[0]),
+                     "stored": nets[0].n_parameters_,
                      "untrained_rmse": None if untrained is None else (untrained["hip"], untrained["knee"])}
     return out
 
@@ -386,6 +377,7 @@ def error_long(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
         for kind in KINDS:
             d = r[kind]
             rows.append({"seed": r["seed"], "model": kind, "cells": d["cells"], "adjustable": d["adjustable"],
+                         "stored": d["stored"],
                          "hip RMSE (deg)": d["test"]["hip"], "knee RMSE (deg)": d["test"]["knee"],
                          "foot mean (mm)": d["test"]["foot_mean"], "foot max (mm)": d["test"]["foot_max"],
                          "knee RMSE, 10 % farthest from training (deg)": d["test"]["knee_far"],
@@ -402,7 +394,8 @@ def summary_table(long: pd.DataFrame) -> pd.DataFrame:
     """Median [min, max] over seeds per model and metric."""
     out = {}
     for kind, sub in long.groupby("model", sort=False):
-        row = {"cells": int(sub["cells"].iloc[0]), "adjustable numbers": int(sub["adjustable"].iloc[0])}
+        row = {"cells": int(sub["cells"].iloc[0]), "adjustable numbers": int(sub["adjustable"].iloc[0]),
+               "stored numbers": int(sub["stored"].iloc[0])}
         for m in METRICS + ("knee RMSE, 10 % farthest from training (deg)", "knee RMSE, other 90 % (deg)",
                             "Fig 6.17 step foot max (mm)", "plan RMSE max joint (deg)"):
             row[m] = f"{sub[m].median():.3g} [{sub[m].min():.3g}, {sub[m].max():.3g}]"
@@ -651,7 +644,8 @@ def _budget_seed(seed: int, s: LowLevelSettings, hyper: dict[str, tuple[float, f
         for kind in KINDS:
             nets = _fit_pair(kind, seed, train, *hyper[kind], sb)
             e = _errors(nets, test)
-            rows.append({"seed": seed, "budget (cells per input)": int(m), "model": kind, "cells": nets[0].n_cells, "adjustable": nets[0].n_adjustable,
+            rows.append({"seed": seed, "budget (cells per input)": int(m), "model": kind,
+                         "cells": nets[0].n_virtual_cells_, "adjustable": n_adjustable(nets[0]),
                          "hip RMSE (deg)": e["hip"], "knee RMSE (deg)": e["knee"], "foot mean (mm)": e["foot_mean"]})
     return rows
 
@@ -741,9 +735,9 @@ def tracking(seeds=None, s: LowLevelSettings | None = None) -> dict[str, Any]:
             "foot_learned_max_mm": float(FL.max()), "n_steps": K}
 
 
-@register("fig6.x_tracking", kind="figure", chapter=6,
+@register("fig6.x_lowlevel_tracking", kind="figure", chapter=6,
           title="Computed-torque tracking of the HCFCMAC references on the dynamic model")
-def fig6_x_tracking(seeds=None) -> Result:
+def fig6_x_lowlevel_tracking(seeds=None) -> Result:
     seeds = _seeds(seeds)
     tr = tracking(seeds)
     fig, axes = plotting.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
