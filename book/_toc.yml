@@ -16,6 +16,7 @@ parts:
       - file: ch06_biped_dynamics
         sections:
           - file: ch06_biped_control
+          - file: ch06_biped_lowlevel
       - file: ch07_conclusions
   - caption: Appendices
     chapters:
