@@ -112,7 +112,17 @@ def test_threshold_verdicts():
     assert low.threshold_verdict(np.linspace(2.5, 3.5, 10), 2.0, "x", seeds)[0] == repro.QUAL_NO
     v, why = low.threshold_verdict(np.array([0.5, 1.0, 1.5]), 2.0, "x", (0, 1, 2))
     assert v == repro.INCONCLUSIVE and "at least 5 seeds" in why
-    assert low.threshold_verdict(np.array([1.0, 3.0] * 5), 2.0, "x", seeds)[0] == repro.INCONCLUSIVE
+    v, why = low.threshold_verdict(np.array([1.0, 3.0] * 5) - 0.1, 2.0, "x", seeds)
+    assert v == repro.INCONCLUSIVE and "seeds would decide it" in why
+
+
+def test_seeds_needed_grows_as_the_effect_shrinks():
+    rng = np.random.default_rng(1)
+    base = rng.normal(0.0, 1.0, 10)
+    n_big = low.seeds_needed(base - base.mean() + 1.0, 0.05, one_sided=True)
+    n_small = low.seeds_needed(base - base.mean() + 0.2, 0.05, one_sided=True)
+    assert n_big is not None and n_small is not None and n_small > n_big >= low.min_seeds_for(0.05, True)
+    assert low.seeds_needed(np.zeros(5), 0.05, one_sided=True) is None
 
 
 def test_bad_input():

@@ -415,6 +415,20 @@ def min_seeds_for(alpha: float, one_sided: bool) -> int:
     return 64
 
 
+def seeds_needed(d: np.ndarray, alpha: float, one_sided: bool, power: float = 0.8) -> int | None:
+    """Seeds for which a signed-rank test of differences like ``d`` would reach ``alpha`` with ``power``:
+    the normal-approximation sample size ((z_α + z_β)/δ)² for the standardised mean δ = mean/sd, divided by the
+    asymptotic efficiency 3/π of the signed-rank test relative to the t test. None if δ = 0 or undefined."""
+    d = np.asarray(d, dtype=float)
+    if d.size < 2 or not np.std(d, ddof=1) > 0:
+        return None
+    delta = abs(float(np.mean(d))) / float(np.std(d, ddof=1))
+    if delta == 0:
+        return None
+    z = stats.norm.ppf(1 - (alpha if one_sided else alpha / 2)) + stats.norm.ppf(power)
+    return max(int(math.ceil((z / delta) ** 2 * math.pi / 3)), min_seeds_for(alpha, one_sided))
+
+
 def signed_rank(d: np.ndarray, alternative: str = "two-sided") -> dict[str, float]:
     """Wilcoxon signed-rank test of the paired differences ``d``: p, rank-biserial r = (W+ − W−)/(W+ + W−),
     median difference, and the count of negative differences."""
@@ -445,7 +459,8 @@ def comparison_table(long: pd.DataFrame, alpha: float | None = None) -> pd.DataF
             elif n < min_seeds_for(alpha, one_sided=False):
                 verdict = f"undecided: < {min_seeds_for(alpha, False)} seeds"
             else:
-                verdict = "no significant difference"
+                need = seeds_needed((piv[m]["HCFCMAC"] - piv[m][base]).to_numpy(), alpha, one_sided=False)
+                verdict = "no significant difference" + (f" (≈ {need} seeds for 80 % power)" if need else "")
             rows.append({"comparison": f"HCFCMAC − {base}", "metric": m, "seeds": n,
                          "median difference": t["median"], "HCFCMAC lower in": f"{t['negative']}/{n}",
                          "p (two-sided)": t["p"], "rank-biserial r": t["r"], "result": verdict})
@@ -470,7 +485,10 @@ def threshold_verdict(values: np.ndarray, threshold: float, what: str, seeds: tu
     if v.size < n_need:
         return repro.INCONCLUSIVE, (f"{core}; with {v.size} seeds the exact one-sided test cannot reach "
                                     f"p < {alpha}: at least {n_need} seeds (full mode runs {SETTINGS.full.seeds})")
-    return repro.INCONCLUSIVE, f"{core}; the seeds straddle the threshold (more seeds or a clearer margin needed)"
+    need = seeds_needed(v - threshold, alpha, one_sided=True)
+    more = (f"about {need} seeds would decide it with 80 % power at the observed effect (normal approximation, "
+            "signed-rank efficiency 3/π)" if need else "no effect in either direction")
+    return repro.INCONCLUSIVE, f"{core}; the seeds straddle the threshold: {more}"
 
 
 # ============================================================================ figures
