@@ -79,7 +79,7 @@ class LowLevelSettings:
     zeta: float = 1.0
     plant_mass_scale: float = 1.1      # plant masses/inertias relative to the controller's model
     track_rtol: float = 1e-7
-    budget_cells_per_dim: tuple[int, ...] = (8, 12, 16, 24)   # memory-budget study (hyper-parameters of the sweep)
+    budget_cells_per_dim: tuple[int, ...] = (8, 12, 16)   # memory-budget study (hyper-parameters of the sweep)
     budget_seeds: int = 3
 
 
