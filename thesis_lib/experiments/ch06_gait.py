@@ -342,12 +342,15 @@ def sign_table(fractions: Sequence[float] = (0.51, 0.6, 0.75, 1.0)) -> pd.DataFr
     """Range of θ2ᵗʰ (swing thigh) and θ3ᵗʰ (relative knee) over the example step for several hip fractions κ."""
     rows = []
     for kap in fractions:
-        sym = thesis_symbols(example_step(hip_fraction=kap))
+        ref = example_step(hip_fraction=kap)
+        sym = thesis_symbols(ref)
+        shank = ref.theta[:, 4]
         rows.append({"κ": kap, "θ2 min (deg)": np.degrees(sym["theta2"].min()),
                      "θ2 max (deg)": np.degrees(sym["theta2"].max()),
                      "θ3 min (deg)": np.degrees(sym["theta3"].min()), "θ3 max (deg)": np.degrees(sym["theta3"].max()),
                      "θ2 takes both signs": bool(sym["theta2"].min() < 0 < sym["theta2"].max()),
-                     "θ3 takes both signs": bool(sym["theta3"].min() < 0 < sym["theta3"].max())})
+                     "θ3 takes both signs": bool(sym["theta3"].min() < 0 < sym["theta3"].max()),
+                     "shank θ5 takes both signs": bool(shank.min() < 0 < shank.max())})
     return pd.DataFrame(rows)
 
 
@@ -379,7 +382,8 @@ def fig6_8(seeds=None) -> Result:
         val = Value("fig6.8.angles_both_signs", None, verdict=repro.INCONCLUSIVE, detail=detail,
                     reason="whether the swing-thigh angle changes sign depends on the unstated stance-leg law "
                            "(hip fraction κ; sign change for κ near 1/2, not for larger κ); the relative knee angle "
-                           "θ3ᵗʰ keeps one sign (knee never bends backward) for every κ"
+                           "θ3ᵗʰ keeps one sign (knee never bends backward) for every κ; the absolute shank angle "
+                           "(the prose's reading of θ3) is in the table"
                            + (f"; with our κ = {S.hip_fraction:g} θ2 changes sign: "
                               f"{bool(mine['θ2 takes both signs'].iloc[0])}" if len(mine) else ""))
     return Result(plotting.stamp(fig), values=[val], extras={"sign_table": tab})
@@ -488,10 +492,16 @@ def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None,
             rid = f"tab6.1.step{k}.{name}"
             if k in m.index:
                 sub = long[long["step"] == k]
+                fixed = col == "h" and not sub["crossing"].any()
                 values.append(Value(rid, float(m[k]), spread=float(sd[k]) if n[k] > 1 else 0.0,
                                     seeds=tuple(int(x) for x in sub["seed"]),
                                     detail=f"mean ± s.d. over {n[k]} seeds' first successful greedy test episode; "
-                                           f"columns aligned on the crossing step (= step 5)"))
+                                           f"columns aligned on the crossing step (= step 5)",
+                                    verdict=repro.BY_CONSTRUCTION if fixed else None,
+                                    reason=(f"not learned: FootstepPlanner keeps the lowest height of the set "
+                                            f"({min(S.heights)} m) on every step that is not predicted to cross, and "
+                                            f"this column holds no crossing step; the printed 0.085 m is not in the "
+                                            f"thesis's own height set") if fixed else ""))
     hits, n_ok = last_only_share(runs)
     vruns = plans(seeds, every_step_height=True) if variant_runs is None else variant_runs
     vhits, vn = last_only_share(vruns)
@@ -504,7 +514,7 @@ def tab6_1(seeds=None, runs: Sequence[dict[str, Any]] | None = None,
                                "construction; only the raised crossing step is learned. The every-step variant "
                                "(detail) shows how often the pattern survives when it is not built in"))
     for v in list(values):
-        if v.id.startswith("tab6.1.step") and v.spread and v.seeds and len(v.seeds) > 2:
+        if v.id.startswith("tab6.1.step") and v.spread and v.seeds and len(v.seeds) > 2 and v.verdict is None:
             col = {"length": "L", "time": "T", "max_height": "h"}[v.id.split(".")[-1]]
             k = int(v.id.split(".")[2][4:])
             x = long.loc[long["step"] == k, col].to_numpy()
@@ -684,9 +694,10 @@ def fig6_15(seeds=None, runs: Sequence[dict[str, Any]] | None = None) -> Result:
                      "picks one, and the branches never meet along the paths (knee never straight), so the chosen "
                      "branch is unique and continuous by the rule and our κ"),
         Value("fig6.15.steps_over", bool((chk["clearance of crossing step (m)"] > 0).all()), seeds=sd,
-              detail=f"spline foot clears the moving obstacle (0.1 m high) on the crossing step in "
+              detail=f"plans are successful episodes of the step-over environment, which checks the Ch 5 sine arc; "
+                     f"the spline foot clears the moving obstacle ({S.obstacle_height} m high) on the crossing step in "
                      f"{int((chk['clearance of crossing step (m)'] > 0).sum())}/{len(chk)} plans; min clearance "
-                     f"{chk['clearance of crossing step (m)'].min():+.4f} m (the planner itself checks the Ch 5 sine arc)"),
+                     f"{chk['clearance of crossing step (m)'].min():+.4f} m"),
     ]
     return Result(plotting.stamp(fig, seeds=[r["seed"]]), values=vals, extras={"checks": chk})
 
