@@ -348,7 +348,7 @@
     leg, θ2 swing thigh, θ3 swing shank (§6.3.1.2.1)
   problem: the same symbols carry three different meanings in one chapter (inventory C17)
   choice: 'pending: chapter 6 not yet reproduced'
-  checked_in: ch06_biped_model.ipynb
+  checked_in: ch06_biped_control.ipynb
 - where: link labels A-E (§6.2.1)
   printed: A = shank, B = thigh, C = upper body, D/E = 'thigh and shank of stance leg'
   problem: eqs 6.4/6.5 build A and B from θ1, θ2 (the stance chain of 6.1) and D/E from θ4, θ5 (the swing chain of 6.2),
