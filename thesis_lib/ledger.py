@@ -370,18 +370,7 @@ def to_frame(rows: list[Row]):
     """The rows as a pandas DataFrame (evidence as a list)."""
     import pandas as pd
 
-    cols = [
-        "chapter",
-        "eq",
-        "printed",
-        "verdict",
-        "correction",
-        "reason",
-        "evidence",
-        "implemented_in",
-        "erratum",
-    ]
-    return pd.DataFrame([r.as_dict() for r in rows], columns=cols)
+    return pd.DataFrame([r.as_dict() for r in rows], columns=["chapter", *FIELDS])
 
 
 def counts(rows: list[Row]):
