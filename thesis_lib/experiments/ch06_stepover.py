@@ -1,0 +1,305 @@
+"""Chapter 6 §6.4: the biped steps over a moving obstacle (Table 6.3, Figs 6.22–6.30, §6.5 claims).
+
+The notebook ``book/ch06_stepover.ipynb`` calls these functions. Where the thesis is silent or contradictory
+the choice is a field of :data:`SETTINGS` (printed in the book) and an entry at the end of
+``data/errata/ch06.yaml``:
+
+* high-level learner: :class:`~thesis_lib.rl.planner.FootstepPlanner` (SOFQL of Chapter 5) in mode
+  ``"length_time_height"`` with the five Table 6.2 gaits as whole actions, 5 × 3 triangular MFs (d_o × v_o),
+  on the kinematic step-over task of :mod:`thesis_lib.rl.stepover` (d0 = 1.5 m, obstacle 0.3 m high, speed
+  N(0.2, 0.02²) m/s). The v_o MF range is not printed: two readings, ``"train"`` (centres at μ − 3σ, μ, μ + 3σ,
+  the speeds the learner sees) and ``"zero"`` (0 … 0.4 m/s, the §6.3.1.3 range). Obstacle length: 0.1 and 0.2 m
+  are both printed (inventory C12), both are run;
+* the walk: :mod:`thesis_lib.robots.biped.walk` on the RABBIT model (computed torque, rigid impact map);
+* normal walking gait: Gait 1's length and duration with the 0.085 m foot lift of Table 6.1's normal steps (the
+  thesis does not give the gait of the approach).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+from thesis_lib import config, plotting, repro
+from thesis_lib.experiments import Result, Value, register
+from thesis_lib.parallel import map_seeds
+from thesis_lib.rl.fuzzy_sets import RuleBase, TriangularPartition
+from thesis_lib.rl.planner import FootstepPlanner
+from thesis_lib.rl.sofql import SemiOnlineFQL
+from thesis_lib.rl.stepover import GaussianVelocity, StepOverConfig
+
+#: Table 6.2 (input data of the learner, not a result): rows = gaits 1-5, columns L_s (m), T_s (s), h_m (m)
+TABLE_6_2 = ((0.50, 0.65, 0.32), (0.480, 0.65, 0.38), (0.61, 0.58, 0.52), (0.496, 0.56, 0.57), (0.482, 0.48, 0.62))
+#: Table 6.3 as printed: rows d_o (very small … very big), columns v_o (small, medium, big); gait numbers
+TABLE_6_3 = ((3, 3, 3), (5, 4, 1), (5, 2, 1), (3, 3, 3), (3, 5, 5))
+D_LEVELS = ("very_small", "small", "medium", "big", "very_big")
+V_LEVELS = ("small", "medium", "big")
+
+
+@dataclass(frozen=True)
+class StepoverSettings:
+    """Settings of §6.4 (thesis values first; the rest are our choices, see the module docstring)."""
+
+    # thesis (§6.4)
+    episodes: int = 300
+    v_mean: float = 0.2                       # m/s
+    v_sigma: float = 0.02                     # m/s
+    d0: float = 1.5                           # m
+    obstacle_height: float = 0.3              # m
+    obstacle_lengths: tuple[float, ...] = (0.1, 0.2)   # m, both printed (C12)
+    n_d: int = 5
+    n_v: int = 3
+    # our choices (Chapter 5 defaults where §6.4 is silent)
+    gamma: float = 0.8
+    beta: float = 0.1
+    epsilon: float = 0.1
+    density: float = 0.05
+    v_readings: tuple[str, ...] = ("train", "zero")
+    v_zero_max: float = 0.4                   # m/s, upper end of the "zero" reading
+    main_reading: str = "train"
+    recorded_length: float = 0.1              # m, the length printed with the training settings (L2363)
+    seeds: int = 20
+    # convergence criterion of Fig 6.22: rolling mean (window) of ΣΔQ stays within ±frac × its peak
+    conv_window: int = 20
+    conv_frac: float = 0.25
+    # walk
+    normal_gait: tuple[float, float, float] = (0.50, 0.65, 0.085)
+    hip_fraction: float = 0.6
+    knee_limit_deg: float = 135.0             # feasibility criterion (stated, not from the thesis)
+    rtol: float = 1e-6
+    # success study
+    study_seeds: int = 20
+    study_lengths: tuple[float, ...] = (0.1, 0.2, 0.3)
+    study_heights: tuple[float, ...] = (0.1, 0.2, 0.3)
+    study_speeds: tuple[float, ...] = (0.1, 0.2, 0.3)
+
+
+SETTINGS = config.Scale(quick=StepoverSettings(seeds=4, study_seeds=4), full=StepoverSettings())
+S = SETTINGS.current
+
+
+def _seeds(seeds: Sequence[int] | None, n: int | None = None) -> tuple[int, ...]:
+    return tuple(range(S.seeds if n is None else n) if seeds is None else (int(x) for x in seeds))
+
+
+def gaits() -> np.ndarray:
+    """Table 6.2 as an array (5, 3): L_s, T_s, h_m."""
+    return np.array(TABLE_6_2, dtype=float)
+
+
+# ============================================================================ high-level learner (§6.4)
+
+def task(obstacle_length: float, s: StepoverSettings | None = None, **changes: Any) -> StepOverConfig:
+    """The §6.4 learning task on the kinematic step-over environment of Chapter 5."""
+    s = S if s is None else s
+    G = gaits()
+    cfg = StepOverConfig(mode="length_time_height", d0=s.d0, obstacle_length=float(obstacle_length),
+                         obstacle_height=s.obstacle_height, velocity=GaussianVelocity(s.v_mean, s.v_sigma),
+                         length_range=(G[:, 0].min(), G[:, 0].max()), time_range=(G[:, 1].min(), G[:, 1].max()),
+                         height_range=(G[:, 2].min(), G[:, 2].max()), default_height=G[:, 2].min())
+    return cfg.with_(**changes) if changes else cfg
+
+
+def v_partition(reading: str, s: StepoverSettings | None = None) -> TriangularPartition:
+    """The three v_o MFs of a reading: ``"train"`` (μ ± 3σ) or ``"zero"`` (0 … v_zero_max)."""
+    s = S if s is None else s
+    if reading == "train":
+        return TriangularPartition.uniform(s.v_mean - 3 * s.v_sigma, s.v_mean + 3 * s.v_sigma, s.n_v, name="v_o")
+    if reading == "zero":
+        return TriangularPartition.uniform(0.0, s.v_zero_max, s.n_v, name="v_o")
+    raise ValueError(f"reading must be 'train' or 'zero', got {reading!r}")
+
+
+def make_planner(obstacle_length: float, reading: str, seed: int, s: StepoverSettings | None = None) -> FootstepPlanner:
+    """A SOFQL planner over the Table 6.2 gaits with the 5 × 3 rule base of ``reading``."""
+    s = S if s is None else s
+    cfg = task(obstacle_length, s)
+    pl = FootstepPlanner(cfg, learner="sofql", n_d=s.n_d, n_v=s.n_v, gamma=s.gamma, beta=s.beta, epsilon=s.epsilon,
+                         density=s.density, actions=gaits(), seed=seed)
+    rb = RuleBase([TriangularPartition.uniform(0.0, s.d0, s.n_d, name="d_o"), v_partition(reading, s)])
+    pl.rule_base = rb
+    pl.step_learner = SemiOnlineFQL(rb, gaits(), density=s.density, reward_scale=4.0, max_size=2000, seed=pl.rng,
+                                    gamma=s.gamma, beta=s.beta, epsilon=s.epsilon)
+    return pl
+
+
+def _learn_one(seed: int, obstacle_length: float, reading: str, s: StepoverSettings) -> dict[str, Any]:
+    pl = make_planner(obstacle_length, reading, seed, s)
+    log = pl.train(s.episodes)
+    q = pl.step_learner.q.copy()
+    return {"seed": seed, "q": q, "sum_dq": np.array(log.sum_dq), "success": np.array(log.success),
+            "steps": np.array(log.steps)}
+
+
+@lru_cache(maxsize=16)
+def _learning(seeds: tuple[int, ...], obstacle_length: float, reading: str, s: StepoverSettings):
+    return tuple(map_seeds(_learn_one, seeds, obstacle_length, reading, s))
+
+
+def learning(obstacle_length: float, reading: str | None = None, seeds: Sequence[int] | None = None):
+    """One training run per seed (cached): q table, ΣΔQ, success and steps per episode."""
+    return _learning(_seeds(seeds), float(obstacle_length), S.main_reading if reading is None else reading, S)
+
+
+def trained_planner(obstacle_length: float, seed: int, reading: str | None = None) -> FootstepPlanner:
+    """A planner of ``seed`` with the learned q table loaded (greedy use in the walk)."""
+    reading = S.main_reading if reading is None else reading
+    run = next(r for r in learning(obstacle_length, reading, (seed,)))
+    pl = make_planner(obstacle_length, reading, seed, S)
+    pl.step_learner.q[:] = run["q"]
+    return pl
+
+
+def best_gaits(q: np.ndarray) -> np.ndarray:
+    """Greedy gait number (1-5) per rule as a (5, 3) table; 0 where the rule was never updated (all q equal)."""
+    q = np.asarray(q, dtype=float)
+    g = np.argmax(q, axis=1) + 1
+    g[np.ptp(q, axis=1) == 0] = 0
+    return g.reshape(S.n_d, S.n_v)
+
+
+def convergence_episode(sum_dq: Sequence[float], window: int | None = None, frac: float | None = None,
+                        statistic: str = "mean") -> int:
+    """First episode (1-based) after which the rolling ``statistic`` of ΣΔQ stays within ±``frac`` × its peak.
+
+    ``"mean"``: rolling mean of the signed ΣΔQ (the expected TD error, which is zero at the Q-learning fixed
+    point even though single ε-greedy episodes keep non-zero errors); ``"abs_median"``: rolling median of
+    |ΣΔQ| (a stricter reading: single episodes quiet down). Returns len + 1 if never met.
+    """
+    window = S.conv_window if window is None else int(window)
+    frac = S.conv_frac if frac is None else float(frac)
+    x = np.asarray(sum_dq, dtype=float)
+    if x.size < window or window < 1:
+        raise ValueError(f"need at least window={window} episodes, got {x.size}")
+    if statistic == "mean":
+        roll = np.abs(pd.Series(x).rolling(window).mean().to_numpy()[window - 1:])
+    elif statistic == "abs_median":
+        roll = pd.Series(np.abs(x)).rolling(window).median().to_numpy()[window - 1:]
+    else:
+        raise ValueError(f"statistic must be 'mean' or 'abs_median', got {statistic!r}")
+    ok = roll <= frac * np.max(roll)
+    bad = np.flatnonzero(~ok)
+    first = 0 if bad.size == 0 else bad[-1] + 1
+    return int(first + window) if first < ok.size else int(x.size + 1)
+
+
+def convergence_sensitivity(runs: Sequence[dict[str, Any]], fracs: Sequence[float] = (0.1, 0.25, 0.5)) -> pd.DataFrame:
+    """Seeds converged by episode 100 for both statistics and several fractions (the criterion decides)."""
+    rows = []
+    for stat in ("mean", "abs_median"):
+        for f in fracs:
+            c = np.array([convergence_episode(r["sum_dq"], frac=f, statistic=stat) for r in runs])
+            rows.append({"statistic": stat, "fraction of peak": f, "seeds by episode 100": int(np.sum(c <= 100)),
+                         "seeds converged": int(np.sum(c <= S.episodes)), "seeds": len(c),
+                         "median episode": float(np.median(c))})
+    return pd.DataFrame(rows)
+
+
+def agreement_table(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """Per Table 6.3 cell: printed gait, our modal gait over seeds, agreement count (seeds that pick the printed
+    gait) and the verdict of the cell."""
+    tabs = np.stack([best_gaits(r["q"]) for r in runs])  # (n_seeds, 5, 3)
+    rows = []
+    for i, d in enumerate(D_LEVELS):
+        for j, v in enumerate(V_LEVELS):
+            col = tabs[:, i, j]
+            printed = TABLE_6_3[i][j]
+            counts = np.bincount(col, minlength=6)
+            mode = int(np.argmax(counts[1:]) + 1) if counts[1:].any() else 0
+            rows.append({"d_o": d, "v_o": v, "printed": f"Gait{printed}", "ours (mode)": f"Gait{mode}" if mode else "untrained",
+                         "seeds agreeing": int((col == printed).sum()), "seeds": len(col),
+                         "untrained seeds": int((col == 0).sum()), "mode agrees": mode == printed})
+    return pd.DataFrame(rows)
+
+
+def agreement_summary(table: pd.DataFrame) -> dict[str, float]:
+    """Cells whose modal gait equals the printed one, against chance (a random gait per cell: p = 1/5)."""
+    k = int(table["mode agrees"].sum())
+    n = len(table)
+    per_seed = table["seeds agreeing"].sum() / table["seeds"].sum()
+    return {"cells_agree": k, "cells": n, "chance_expected": n / 5, "p_value": float(stats.binomtest(k, n, 0.2, alternative="greater").pvalue),
+            "seed_cell_agreement": float(per_seed)}
+
+
+@register("tab6.3", kind="table", chapter=6, title="Best gait per rule after learning (15 rules, Table 6.2 gaits)")
+def tab6_3(seeds=None) -> Result:
+    seeds = _seeds(seeds)
+    rows, values = [], []
+    main = None
+    for Lo in S.obstacle_lengths:
+        for reading in S.v_readings:
+            runs = learning(Lo, reading, seeds)
+            t = agreement_table(runs)
+            sm = agreement_summary(t)
+            rows.append({"obstacle length (m)": Lo, "v_o reading": reading, **sm})
+            if reading == S.main_reading and Lo == S.recorded_length:
+                main = (Lo, sm, t)
+    summary = pd.DataFrame(rows)
+    Lo, sm, t = main
+    for _, r in t.iterrows():
+        ok = bool(r["mode agrees"])
+        values.append(Value(f"tab6.3.do_{r['d_o']}.vo_{r['v_o']}", ok, seeds=seeds,
+                            detail=f"obstacle {Lo} m, v_o reading '{S.main_reading}': modal gait {r['ours (mode)']}, "
+                                   f"{r['seeds agreeing']}/{r['seeds']} seeds pick the printed {r['printed']}",
+                            verdict=repro.QUAL_YES if ok else repro.QUAL_NO))
+    return Result(t, values, extras={"summary": summary, "main_length": Lo, "main_summary": sm})
+
+
+@register("fig6.22", kind="figure", chapter=6, title="Sum of ΔQ per episode over the 300 training episodes")
+def fig6_22(seeds=None) -> Result:
+    seeds = _seeds(seeds)
+    fig, axes = plotting.subplots(1, len(S.obstacle_lengths), figsize=(9, 3.2), sharey=True, squeeze=False)
+    values, rows = [], []
+    for ax, Lo in zip(axes[0], S.obstacle_lengths, strict=True):
+        runs = learning(Lo, S.main_reading, seeds)
+        X = np.stack([r["sum_dq"] for r in runs])
+        ep = np.arange(1, X.shape[1] + 1)
+        for x in X:
+            ax.plot(ep, x, color="0.7", lw=0.5)
+        ax.plot(ep, np.median(X, axis=0), color="C0", lw=1.5, label="median over seeds")
+        conv = np.array([convergence_episode(x) for x in X])
+        ax.axvline(100, color="C3", ls="--", lw=1, label="episode 100")
+        ax.set_title(f"obstacle length {Lo} m")
+        ax.set_xlabel("episode")
+        rows.append({"obstacle length (m)": Lo, "conv": conv})
+    axes[0][0].set_ylabel("ΣΔQ per episode")
+    axes[0][0].legend(fontsize=7)
+    # both lengths are shown; the registry gets the run with the length printed beside the training settings
+    conv = next(r["conv"] for r in rows if r["obstacle length (m)"] == S.recorded_length)
+    n_conv = int(np.sum(conv <= S.episodes))
+    within = int(np.sum(conv <= 100))
+    n = len(conv)
+    p = float(stats.binomtest(within, n, 0.5, alternative="greater").pvalue)
+    crit = (f"rolling mean (window {S.conv_window}) of ΣΔQ stays within ±{S.conv_frac:g} × its peak; "
+            f"obstacle 0.1 m, v_o reading '{S.main_reading}'")
+    finite = conv[conv <= S.episodes]
+    values.append(Value("fig6.22.episodes_to_converge", float(np.mean(finite)) if finite.size else float("nan"),
+                        spread=float(np.std(finite)) if finite.size else None, seeds=seeds,
+                        detail=f"{crit}; converged in {n_conv}/{n} seeds (mean over those)"))
+    holds = p < 0.05
+    sens = convergence_sensitivity(learning(S.recorded_length, S.main_reading, seeds))
+    sens_yes = [bool(stats.binomtest(int(k), int(m), 0.5, alternative="greater").pvalue < 0.05)
+                for k, m in zip(sens["seeds by episode 100"], sens["seeds"], strict=True)]
+    if all(sens_yes):
+        verdict, reason = repro.QUAL_YES, ""
+    elif not any(sens_yes):
+        verdict, reason = repro.QUAL_NO, ""
+    else:
+        verdict = repro.INCONCLUSIVE
+        reason = (f"the verdict depends on the convergence criterion: {sum(sens_yes)} of {len(sens_yes)} criteria of "
+                  f"the sensitivity table say 'most seeds by episode 100'; the thesis defines none")
+    values.append(Value("fig6.22.converges_within_100", holds, seeds=seeds,
+                        detail=f"{within}/{n} seeds converge by episode 100 ({crit}); one-sided binomial test of "
+                               f"'more than half the seeds' p = {p:.3g}; criteria saying yes: {sum(sens_yes)}/{len(sens_yes)}",
+                        verdict=verdict, reason=reason))
+    plotting.stamp(fig, seeds=seeds)
+    conv_df = pd.DataFrame([{"obstacle length (m)": r["obstacle length (m)"], "converged seeds": int(np.sum(r["conv"] <= S.episodes)),
+                             "by episode 100": int(np.sum(r["conv"] <= 100)), "seeds": len(r["conv"]),
+                             "median episode": float(np.median(r["conv"]))} for r in rows])
+    return Result(fig, values, extras={"convergence": conv_df, "sensitivity": sens})
