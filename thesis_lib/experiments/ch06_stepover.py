@@ -303,3 +303,76 @@ def fig6_22(seeds=None) -> Result:
                              "by episode 100": int(np.sum(r["conv"] <= 100)), "seeds": len(r["conv"]),
                              "median episode": float(np.median(r["conv"]))} for r in rows])
     return Result(fig, values, extras={"convergence": conv_df, "sensitivity": sens})
+
+
+# ============================================================================ gait feasibility (Table 6.2 vs RABBIT)
+
+def gait_feasibility(L: float, T: float, h: float, l1: float, l2: float, s: StepoverSettings | None = None) -> dict[str, Any]:
+    """IK of one periodic step of gait (L, T, h) with the walk's hip law: reach, joint excursions, knee height."""
+    from thesis_lib.robots.biped import ik, walk
+
+    s = S if s is None else s
+    out: dict[str, Any] = {"L_s (m)": L, "T_s (s)": T, "h_m (m)": h}
+    try:
+        th0, _ = walk.initial_state(L, l1, l2, s.hip_fraction)
+        _, th, _ = walk.step_samples(th0, L, T, h, l1, l2, hip_fraction=s.hip_fraction, overrun=0.0, n=201)
+    except ValueError as exc:
+        return {**out, "IK reachable": False, "reason": str(exc)[:80]}
+    j = ik.joint_angles(th)
+    fk = ik.forward_kinematics(th, l1, l2)
+    knee = float(np.degrees(j["swing_knee"].max()))
+    hipf = float(np.degrees(j["swing_hip"].max()))
+    above = float((fk["swing_knee"][:, 1] - fk["hip"][:, 1]).max())
+    return {**out, "IK reachable": True, "max swing knee flexion (deg)": knee, "max swing hip flexion (deg)": hipf,
+            "knee above hip (m)": max(above, 0.0), "min foot–hip distance (m)": float(np.min(np.linalg.norm(fk["swing_foot"] - fk["hip"], axis=1))),
+            f"knee ≤ {s.knee_limit_deg:g}° and below hip": bool(knee <= s.knee_limit_deg and above <= 0)}
+
+
+def _leg_scale_needed(L: float, T: float, h: float, l1: float, l2: float, s: StepoverSettings) -> float:
+    """Smallest factor on both leg lengths for which the gait meets the stated criterion (bisection on [1, 3])."""
+    key = f"knee ≤ {s.knee_limit_deg:g}° and below hip"
+
+    def ok(k: float) -> bool:
+        r = gait_feasibility(L, T, h, k * l1, k * l2, s)
+        return bool(r.get("IK reachable") and r[key])
+
+    if ok(1.0):
+        return 1.0
+    lo, hi = 1.0, 3.0
+    if not ok(hi):
+        return float("nan")
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if ok(mid) else (mid, hi)
+    return hi
+
+
+@register("tab6.x_gait_feasibility", kind="table", chapter=6, title="Table 6.2 gaits on RABBIT's 0.8 m leg: IK reach and joint excursions")
+def tab6_x_gait_feasibility(seeds=None) -> Result:
+    from thesis_lib.robots.biped.params import BipedParams
+
+    p = BipedParams.rabbit()
+    rows = []
+    for k, (L, T, h) in enumerate(TABLE_6_2, start=1):
+        r = gait_feasibility(L, T, h, p.l1, p.l2)
+        r["leg scale needed"] = _leg_scale_needed(L, T, h, p.l1, p.l2, S)
+        r["height scale allowed"] = _height_scale_allowed(L, T, h, p.l1, p.l2, S)
+        rows.append({"gait": f"Gait{k}", **r})
+    return Result(pd.DataFrame(rows))
+
+
+def _height_scale_allowed(L: float, T: float, h: float, l1: float, l2: float, s: StepoverSettings) -> float:
+    """Largest factor on h_m (legs unchanged) that meets the stated criterion (bisection on [0, 1])."""
+    key = f"knee ≤ {s.knee_limit_deg:g}° and below hip"
+
+    def ok(c: float) -> bool:
+        r = gait_feasibility(L, T, max(c * h, 1e-3), l1, l2, s)
+        return bool(r.get("IK reachable") and r[key])
+
+    if ok(1.0):
+        return 1.0
+    lo, hi = 0.0, 1.0
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ok(mid) else (lo, mid)
+    return lo

@@ -249,13 +249,17 @@ def two_link_ik(xh: NDArray[np.float64], yh: NDArray[np.float64], l1: float, l2:
     return th1, th2
 
 
+HIP_CAP = 0.73  # m, highest hip of the walk (0.91 of RABBIT's leg), so short steps keep the knees bent
+
+
 def hip_height(L: float, l1: float, l2: float, hip_fraction: float, drop: float) -> float:
-    """Hip height at the end of a step of length L: the straight stance leg at x = κ L, lowered by ``drop``."""
+    """Hip height at the end of a step of length L: the straight stance leg at x = κ L lowered by ``drop``,
+    at most ``HIP_CAP`` × (l1 + l2)/0.8."""
     x = hip_fraction * L
     leg = l1 + l2
     if x >= leg:
         raise ValueError(f"hip excursion κ L = {x:.3f} m exceeds the leg length {leg:.3f} m")
-    return math.sqrt(leg**2 - x**2) - drop
+    return min(math.sqrt(leg**2 - x**2) - drop, HIP_CAP * leg / 0.8)
 
 
 def step_samples(theta0: NDArray[np.float64], L: float, T: float, h: float, l1: float, l2: float, *,
@@ -291,7 +295,7 @@ def step_samples(theta0: NDArray[np.float64], L: float, T: float, h: float, l1: 
     late = tau > 1
     if late.any():
         foot[late, 0] = d["x"][late] + d["vx"][late] * (tau[late] - 1) * T
-        foot[late, 1] = d["vy"][late] * (tau[late] - 1) * T
+        foot[late, 1] = np.maximum(d["vy"][late] * (tau[late] - 1) * T, -0.02)
     # swing leg relative to the hip: swing_leg_ik places the hip at leg·(0, 1) for θ1 = 0, so shift the target
     rel = foot - np.stack([xh, yh], axis=1) + np.array([0.0, leg])
     sw = ik.swing_leg_ik(np.zeros(n), rel, l1, l2)
