@@ -18,7 +18,7 @@ the choice is a field of :data:`SETTINGS` (printed in the book) and an entry at 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Any
 
@@ -72,7 +72,12 @@ class StepoverSettings:
     normal_gait: tuple[float, float, float] = (0.50, 0.65, 0.085)
     hip_fraction: float = 0.6
     knee_limit_deg: float = 135.0             # feasibility criterion (stated, not from the thesis)
-    rtol: float = 1e-6
+    rtol: float = 1e-4
+    n_normal: int = 3                         # normal steps before the planner takes over (gap = d0 then)
+    short_length: float = 0.1                 # m, the short gait after stepping over (legs side by side)
+    n_after: int = 3                          # normal steps after the short gait
+    n_normal_cycle: int = 6                   # steps of pure normal walking (return map)
+    demo_height: float = 0.2                  # m, obstacle height of the stick plots (0.3 m fails, see text)
     # success study
     study_seeds: int = 20
     study_lengths: tuple[float, ...] = (0.1, 0.2, 0.3)
@@ -80,7 +85,8 @@ class StepoverSettings:
     study_speeds: tuple[float, ...] = (0.1, 0.2, 0.3)
 
 
-SETTINGS = config.Scale(quick=StepoverSettings(seeds=4, study_seeds=4), full=StepoverSettings())
+SETTINGS = config.Scale(quick=StepoverSettings(seeds=4, study_seeds=2, study_lengths=(0.1, 0.3), study_heights=(0.1, 0.3),
+                                                 study_speeds=(0.2,), n_normal_cycle=3), full=StepoverSettings())
 S = SETTINGS.current
 
 
@@ -376,3 +382,328 @@ def _height_scale_allowed(L: float, T: float, h: float, l1: float, l2: float, s:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if ok(mid) else (lo, mid)
     return lo
+
+
+# ============================================================================ step-over episodes on the dynamic model
+
+@lru_cache(maxsize=1)
+def robot():
+    from thesis_lib.robots.biped.model import FiveLinkBiped
+
+    return FiveLinkBiped()
+
+
+def episode_speed(seed: int, s: StepoverSettings | None = None) -> float:
+    """Obstacle speed of test episode ``seed`` (m/s, toward the robot), drawn from the §6.4 law."""
+    s = S if s is None else s
+    rng = np.random.default_rng([int(seed), 640])
+    return float(np.clip(rng.normal(s.v_mean, s.v_sigma), 0.0, s.v_mean + 5 * s.v_sigma))
+
+
+def obstacle_for(speed: float, length: float, height: float, s: StepoverSettings | None = None) -> dict[str, float]:
+    """World rectangle placed so that the gap is d0 (1.5 m, §6.4) at the double support after
+    ``n_normal`` normal steps, the moment the planner takes over."""
+    s = S if s is None else s
+    L, T, _ = s.normal_gait
+    x0 = s.n_normal * L + s.d0 + speed * s.n_normal * T
+    return {"x0": float(x0), "length": float(length), "height": float(height), "v": -float(speed)}
+
+
+def _policy(planner: FootstepPlanner):
+    def pol(d_o: float, v_o: float) -> np.ndarray:
+        return planner.greedy_actions(np.array([[d_o, v_o]]))[0]
+
+    return pol
+
+
+def run_episode(seed: int, length: float, height: float, *, speed: float | None = None, adapt: bool = True,
+                reading: str | None = None, s: StepoverSettings | None = None, keep: bool = False) -> dict[str, Any]:
+    """One closed-loop step-over episode (module-level, for ``map_seeds``).
+
+    The learner of seed ``seed`` is trained on the task with this obstacle (length, height), then used greedily;
+    ``adapt=False`` walks the normal gait throughout (Fig 6.30a). Returns a summary (and the
+    :class:`~thesis_lib.robots.biped.walk.WalkResult` if ``keep``).
+    """
+    from thesis_lib.robots.biped import walk
+
+    s = S if s is None else s
+    reading = s.main_reading if reading is None else reading
+    sp = episode_speed(seed, s) if speed is None else float(speed)
+    ob = obstacle_for(sp, length, height, s)
+    if adapt:
+        s_task = replace(s, obstacle_height=float(height))
+        run = _learn_one(seed, float(length), reading, s_task)
+        pl = make_planner(float(length), reading, seed, s_task)
+        pl.step_learner.q[:] = run["q"]
+        policy = _policy(pl)
+    else:
+        def policy(d_o: float, v_o: float):
+            return s.normal_gait
+    res = walk.step_over_episode(robot(), policy, s.normal_gait, ob, detect=s.d0, short_length=s.short_length,
+                                 n_after=s.n_after, hip_fraction=s.hip_fraction, rtol=s.rtol)
+    kinds = [st.kind for st in res.steps]
+    out = {"seed": seed, "speed": sp, "length": length, "height": height, "adapt": adapt, "collided": res.collided,
+           "collision_time": res.collision_time, "crossed": res.crossed, "success": bool(res.crossed and not res.collided),
+           "collision_phase": kinds[-1] if res.collided else "", "t_end": res.t_end, "wall": res.wall_time,
+           "gaits": [(st.kind, *st.gait) for st in res.steps], "error": any("error" in d for d in res.decisions)}
+    if keep:
+        out["result"] = res
+    return out
+
+
+def _run_episode_seed(seed: int, length: float, height: float, adapt: bool, s: StepoverSettings) -> dict[str, Any]:
+    return run_episode(seed, length, height, adapt=adapt, s=s)
+
+
+@lru_cache(maxsize=32)
+def episodes(seeds: tuple[int, ...], length: float, height: float, adapt: bool, s: StepoverSettings) -> tuple[dict[str, Any], ...]:
+    """Summaries of one episode per seed (cached)."""
+    return tuple(map_seeds(_run_episode_seed, seeds, length, height, adapt, s))
+
+
+@lru_cache(maxsize=8)
+def demo(height: float | None = None, adapt: bool = True, seed: int = 0) -> dict[str, Any]:
+    """The episode the stick plots show (seed 0; ``height`` default: ``S.demo_height``)."""
+    h = S.demo_height if height is None else float(height)
+    return run_episode(seed, S.recorded_length, h, adapt=adapt, keep=True)
+
+
+@lru_cache(maxsize=1)
+def normal_walk():
+    """Periodic normal walking (``n_normal_cycle`` steps of the normal gait) for the return map and Fig 6.28."""
+    from thesis_lib.robots.biped import walk
+
+    return walk.walk(robot(), [S.normal_gait] * S.n_normal_cycle, hip_fraction=S.hip_fraction, rtol=S.rtol)
+
+
+def return_map_table() -> pd.DataFrame:
+    """Poincaré section at each impact: post-impact state and its change from the previous step."""
+    res = normal_walk()
+    rows, prev = [], None
+    for k, st in enumerate(res.steps):
+        x = np.concatenate([st.impact.theta_new, st.impact.dtheta_new])
+        rows.append({"step": k + 1, "‖x_k − x_{k−1}‖": float(np.linalg.norm(x - prev)) if prev is not None else float("nan"),
+                     "θ1⁺ (rad)": x[0], "θ̇1⁺ (rad/s)": x[5], "impulse y (N s)": float(st.impact.impulse[1]),
+                     "trailing foot lifts off": st.impact.lifts_off, "touchdown time (s)": st.duration})
+        prev = x
+    return pd.DataFrame(rows)
+
+
+# ============================================================================ drawing
+
+LEG_COLORS = {"left": "C0", "right": "C3"}
+
+
+def draw_robot(ax, p: dict[str, np.ndarray], swing_leg: str = "left", alpha: float = 1.0, lw: float = 1.6) -> None:
+    """Stick figure from world points: stance leg, swing leg (colour by physical leg) and torso."""
+    other = "right" if swing_leg == "left" else "left"
+    st = np.array([p["stance_foot"], p["stance_knee"], p["hip"]])
+    sw = np.array([p["hip"], p["swing_knee"], p["swing_foot"]])
+    r0 = robot().params.r0
+    top = p["hip"] + (p["torso_com"] - p["hip"]) * (robot().params.l0 / r0 if r0 > 0 else 1.0)
+    ax.plot(st[:, 0], st[:, 1], color=LEG_COLORS[other], lw=lw, alpha=alpha, solid_capstyle="round")
+    ax.plot(sw[:, 0], sw[:, 1], color=LEG_COLORS[swing_leg], lw=lw, alpha=alpha, solid_capstyle="round")
+    ax.plot([p["hip"][0], top[0]], [p["hip"][1], top[1]], color="0.3", lw=lw + 0.6, alpha=alpha)
+
+
+def draw_obstacle(ax, ob: dict[str, float], t: float, alpha: float = 0.35, **kw: Any) -> None:
+    from matplotlib.patches import Rectangle
+
+    x = ob["x0"] + ob["v"] * t
+    ax.add_patch(Rectangle((x, 0.0), ob["length"], ob["height"], color=kw.pop("color", "0.4"), alpha=alpha, lw=0, **kw))
+
+
+def stick_plot(ax, res, robot_, kinds: Sequence[str] | None = None, per_step: int = 5, obstacle: bool = True,
+               title: str = "") -> None:
+    """Snapshots of the steps whose kind is in ``kinds`` (all if None), obstacle at the first and last snapshot."""
+    steps = [st for st in res.steps if kinds is None or st.kind in kinds]
+    if not steps:
+        ax.text(0.5, 0.5, "no such step in this episode", ha="center", transform=ax.transAxes)
+        return
+    times = []
+    for st in steps:
+        idx = np.linspace(0, len(st.t) - 1, per_step).round().astype(int)
+        pts = st.world_points(robot_)
+        for k, i in enumerate(idx):
+            draw_robot(ax, pts[i], st.swing_leg, alpha=0.35 + 0.65 * k / max(per_step - 1, 1), lw=1.2)
+            times.append(st.t0 + st.t[i])
+    if obstacle and res.obstacle is not None:
+        draw_obstacle(ax, res.obstacle, times[0], alpha=0.15)
+        draw_obstacle(ax, res.obstacle, times[-1], alpha=0.45)
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title or f"t = {times[0]:.2f}–{times[-1]:.2f} s", fontsize=9)
+
+
+def _stick_figure(kinds: Sequence[str] | None, title: str, split: int = 1) -> Result:
+    d = demo()
+    res = d["result"]
+    fig, ax = plotting.subplots(1, 1, figsize=(9, 2.8))
+    stick_plot(ax, res, robot(), kinds, title=title + f" (obstacle {d['length']} × {d['height']} m, "
+               f"{d['speed']:.3f} m/s toward the robot)")
+    return Result(plotting.stamp(fig, seeds=[0]), extras={"episode": {k: v for k, v in d.items() if k != "result"}})
+
+
+@register("fig6.23", kind="figure", chapter=6, title="Stick plot: walking toward the moving obstacle")
+def fig6_23(seeds=None) -> Result:
+    return _stick_figure(["normal"], "normal walking before the obstacle is detected")
+
+
+@register("fig6.24", kind="figure", chapter=6, title="Stick plot: the last gait before the obstacle")
+def fig6_24(seeds=None) -> Result:
+    out = _stick_figure(["planned"], "planned gaits before the obstacle")
+    seeds = _seeds(seeds, S.study_seeds)
+    eps = episodes(seeds, S.recorded_length, S.demo_height, True, S)
+    L_n = S.normal_gait[0]
+    shorter, counted = 0, 0
+    for e in eps:
+        before = [g for g in e["gaits"] if g[0] in ("planned", "crossing")]
+        if len(before) >= 2:
+            counted += 1
+            shorter += int(before[-2][1] < L_n)
+    ok = counted > 0 and shorter / counted > 0.5 and stats.binomtest(shorter, counted, 0.5, alternative="greater").pvalue < 0.05
+    out.values.append(Value("fig6.24.last_step_shorter", bool(ok), seeds=seeds,
+                            detail=f"the step before the crossing step is shorter than the normal {L_n} m step in "
+                                   f"{shorter}/{counted} episodes (obstacle {S.recorded_length} × {S.demo_height} m); "
+                                   f"3 of the 5 Table 6.2 gaits are shorter than {L_n} m",
+                            verdict=repro.QUAL_YES if ok else repro.QUAL_NO))
+    return out
+
+
+@register("fig6.25", kind="figure", chapter=6, title="Three phases of stepping over the obstacle")
+def fig6_25(seeds=None) -> Result:
+    d = demo()
+    res = d["result"]
+    fig, axes = plotting.subplots(1, 3, figsize=(9, 3.2))
+    cross = [st for st in res.steps if st.kind == "crossing"]
+    if cross:
+        st = cross[0]
+        pts = st.world_points(robot())
+        for ax, frac, name in zip(axes, (0.15, 0.5, 0.9), ("lift", "over", "land"), strict=True):
+            i = int(round(frac * (len(st.t) - 1)))
+            draw_robot(ax, pts[i], st.swing_leg)
+            draw_obstacle(ax, res.obstacle, st.t0 + st.t[i], alpha=0.5)
+            ax.axhline(0, color="k", lw=0.8)
+            xc = res.obstacle["x0"] + res.obstacle["v"] * (st.t0 + st.t[i])
+            ax.set_xlim(xc - 0.75, xc + 0.65)
+            ax.set_ylim(-0.05, 1.45)
+            ax.set_aspect("equal")
+            ax.set_title(f"{name}: t = {st.t0 + st.t[i]:.2f} s", fontsize=9)
+            ax.set_xlabel("x (m)")
+    axes[0].set_ylabel("y (m)")
+    seeds = _seeds(seeds, S.study_seeds)
+    values = []
+    for h in sorted({S.obstacle_height, S.demo_height}):
+        eps = episodes(seeds, S.recorded_length, h, True, S)
+        n_cross = sum(1 for e in eps if any(g[0] == "crossing" for g in e["gaits"]))
+        clean = sum(1 for e in eps if any(g[0] == "crossing" for g in e["gaits"]) and e["collision_phase"] != "crossing")
+        values.append((h, clean, n_cross))
+    h0, clean, n_cross = values[-1] if values[-1][0] == S.obstacle_height else values[0]
+    ok = n_cross > 0 and stats.binomtest(clean, n_cross, 0.5, alternative="greater").pvalue < 0.05
+    detail = "; ".join(f"obstacle {S.recorded_length} × {h} m: crossing step without collision in {c}/{n}" for h, c, n in values)
+    out = Value("fig6.25.clearance", bool(ok), seeds=seeds, detail=detail + " (recorded: the thesis's 0.3 m)",
+                verdict=repro.QUAL_YES if ok else repro.QUAL_NO)
+    return Result(plotting.stamp(fig, seeds=[0]), [out])
+
+
+@register("fig6.26", kind="figure", chapter=6, title="Short gait after stepping over")
+def fig6_26(seeds=None) -> Result:
+    out = _stick_figure(["crossing", "short"], "crossing step and the short gait that brings the legs side by side")
+    out.values.append(Value("fig6.26.short_gait_after", True,
+                            detail=f"our episode script always takes a {S.short_length} m step after the crossing step",
+                            verdict=repro.BY_CONSTRUCTION,
+                            reason="the short gait is part of our step-over sequence (walk.step_over_episode), "
+                                   "not an outcome of the simulation"))
+    return out
+
+
+@register("fig6.27", kind="figure", chapter=6, title="Normal walking after stepping over")
+def fig6_27(seeds=None) -> Result:
+    return _stick_figure(["after"], "normal walking resumed")
+
+
+def _stance_joints(res) -> dict[str, np.ndarray]:
+    """Stance 'ankle' (θ1, the stance shank from the vertical: the robot has no feet), knee and hip over time,
+    with rates by differentiating the joint map of the simulated θ̇ (piecewise per step)."""
+    from thesis_lib.robots.biped import ik
+
+    t_all, q_all, dq_all = [], [], []
+    for st in res.steps:
+        j = ik.joint_angles(st.theta)
+        jd = ik.joint_angles(st.theta + 1e-6 * st.dtheta)
+        q = np.stack([st.theta[:, 0], j["stance_knee"], j["stance_hip"]], axis=1)
+        qd = np.stack([st.dtheta[:, 0], (jd["stance_knee"] - j["stance_knee"]) / 1e-6,
+                       (jd["stance_hip"] - j["stance_hip"]) / 1e-6], axis=1)
+        t_all.append(st.t + st.t0)
+        q_all.append(q)
+        dq_all.append(qd)
+    return {"t": np.concatenate(t_all), "q": np.concatenate(q_all), "dq": np.concatenate(dq_all)}
+
+
+def orbit_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Symmetric Hausdorff distance between two phase-plane curves (points (n, 2)), scaled per axis by the
+    range of ``a`` (so 0.1 = 10 % of the normal orbit's size)."""
+    from scipy.spatial.distance import directed_hausdorff
+
+    sc = np.maximum(np.ptp(a, axis=0), 1e-9)
+    return float(max(directed_hausdorff(a / sc, b / sc)[0], directed_hausdorff(b / sc, a / sc)[0]))
+
+
+@register("fig6.28", kind="figure", chapter=6, title="Phase planes of stance ankle, knee and hip: normal vs step-over walking")
+def fig6_28(seeds=None) -> Result:
+    nw = _stance_joints(normal_walk())
+    d = demo()
+    so = _stance_joints(d["result"])
+    fig, axes = plotting.subplots(1, 3, figsize=(9.5, 3.0))
+    names = ("stance 'ankle' θ1", "stance knee", "stance hip")
+    dist = []
+    for k, (ax, name) in enumerate(zip(axes, names, strict=True)):
+        ax.plot(so["q"][:, k], so["dq"][:, k], color="C3", lw=0.9, label="stepping over")
+        ax.plot(nw["q"][:, k], nw["dq"][:, k], color="C0", lw=1.2, label="normal walking")
+        ax.set_xlabel(f"{name} (rad)")
+        ax.set_ylabel("rate (rad/s)")
+        dist.append(orbit_distance(np.c_[nw["q"][:, k], nw["dq"][:, k]], np.c_[so["q"][:, k], so["dq"][:, k]]))
+    axes[0].legend(fontsize=7)
+    ok = max(dist) > 0.1
+    v = Value("fig6.28.phase_plane_differs", bool(ok), seeds=(0,),
+              detail="scaled Hausdorff distance step-over vs normal orbit (ankle, knee, hip): "
+                     + ", ".join(f"{x:.2f}" for x in dist) + f"; 'differs' = some distance > 0.1 (obstacle "
+                     f"{d['length']} × {d['height']} m)",
+              verdict=repro.QUAL_YES if ok else repro.QUAL_NO)
+    return Result(plotting.stamp(fig, seeds=[0]), [v], extras={"distances": dist})
+
+
+def physical_leg_joints(res) -> dict[str, np.ndarray]:
+    """Left/right hip and knee angles over the episode (the stance/swing labels swap at each impact)."""
+    from thesis_lib.robots.biped import ik
+
+    out: dict[str, list[np.ndarray]] = {f"{s}_{j}": [] for s in ("left", "right") for j in ("hip", "knee")}
+    ts = []
+    for st in res.steps:
+        j = ik.joint_angles(st.theta)
+        other = "right" if st.swing_leg == "left" else "left"
+        for jn in ("hip", "knee"):
+            out[f"{st.swing_leg}_{jn}"].append(j[f"swing_{jn}"])
+            out[f"{other}_{jn}"].append(j[f"stance_{jn}"])
+        ts.append(st.t + st.t0)
+    return {"t": np.concatenate(ts), **{k: np.concatenate(v) for k, v in out.items()}}
+
+
+@register("fig6.29", kind="figure", chapter=6, title="Joint trajectories while stepping over the obstacle")
+def fig6_29(seeds=None) -> Result:
+    d = demo()
+    res = d["result"]
+    j = physical_leg_joints(res)
+    fig, axes = plotting.subplots(2, 1, figsize=(9, 4.2), sharex=True)
+    for ax, jn in zip(axes, ("hip", "knee"), strict=True):
+        for leg in ("left", "right"):
+            ax.plot(j["t"], np.degrees(j[f"{leg}_{jn}"]), color=LEG_COLORS[leg], lw=1, label=f"{leg} {jn}")
+        ax.set_ylabel(f"{jn} flexion (deg)")
+        ax.legend(fontsize=7, ncol=2)
+        for st in res.steps:
+            if st.kind in ("crossing", "short"):
+                ax.axvspan(st.t0, st.t0 + st.duration, color="0.9", zorder=0)
+    axes[-1].set_xlabel("time (s)")
+    return Result(plotting.stamp(fig, seeds=[0]))

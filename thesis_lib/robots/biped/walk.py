@@ -417,11 +417,13 @@ def initial_state(L: float, l1: float, l2: float, hip_fraction: float = 0.6,
 
 def simulate_step(robot: FiveLinkBiped, theta0, dtheta0, gait: Sequence[float], *, t0: float = 0.0,
                   stance_x: float = 0.0, obstacle: dict[str, float] | None = None, hip_fraction: float = 0.6,
-                  blend: float = 0.3, rtol: float = 1e-6, swing_leg: str = "left", kind: str = "normal") -> StepLog:
+                  blend: float = 0.3, rtol: float = 1e-4, swing_leg: str = "left", kind: str = "normal",
+                  steps_per_T: int = 20) -> StepLog:
     """Simulate one single support with computed torque until touchdown (then apply the impact map) or collision.
 
     ``obstacle``: world rectangle ``{"x0", "length", "height", "v"}`` at world time 0 (``v`` < 0: moving toward
-    the robot).
+    the robot). ``rtol``: solver tolerance (RK45); ``steps_per_T``: the solver step is at most T/steps_per_T, so that
+    the event functions are sampled densely enough not to miss a thin obstacle.
     """
     L, T, h = (float(x) for x in gait)
     p = robot.params
@@ -435,7 +437,7 @@ def simulate_step(robot: FiveLinkBiped, theta0, dtheta0, gait: Sequence[float], 
         events.append(LegObstacle(x0=x_local, length=obstacle["length"], height=obstacle["height"] + GROUND_MARGIN,
                                   bottom=-GROUND_MARGIN, v=obstacle["v"], n_samples=8))
     tr = robot.simulate(theta0, dtheta0, (0.0, 1.1 * T), torque=ctl, events=events, rtol=rtol, atol=rtol * 1e-2,
-                        method="RK45", max_step=T / 40)
+                        method="RK45", max_step=T / steps_per_T)
     log = StepLog((L, T, h), t0, stance_x, swing_leg, tr.t, tr.theta, tr.dtheta, tr.event, kind=kind)
     if tr.event == "touchdown":
         log.impact = impact_map(robot, tr.theta[-1], tr.dtheta[-1])
@@ -445,7 +447,7 @@ def simulate_step(robot: FiveLinkBiped, theta0, dtheta0, gait: Sequence[float], 
 
 
 def walk(robot: FiveLinkBiped, plan: Sequence[Sequence[float]], *, obstacle: dict[str, float] | None = None,
-         hip_fraction: float = 0.6, rtol: float = 1e-6, state=None, x_start: float = 0.0) -> WalkResult:
+         hip_fraction: float = 0.6, rtol: float = 1e-4, state=None, x_start: float = 0.0) -> WalkResult:
     """Walk a fixed plan [(L, T, h), …] from rest (or ``state`` = (θ, θ̇)); stops at a collision."""
     res = WalkResult(obstacle=obstacle)
     t_start = time.perf_counter()
@@ -469,7 +471,7 @@ def walk(robot: FiveLinkBiped, plan: Sequence[Sequence[float]], *, obstacle: dic
 def step_over_episode(robot: FiveLinkBiped, policy: Callable[[float, float], Sequence[float]],
                       normal_gait: Sequence[float], obstacle: dict[str, float], *, detect: float = 1.5,
                       short_length: float | None = None, n_after: int = 3, max_steps: int = 40,
-                      hip_fraction: float = 0.6, rtol: float = 1e-6, x_start: float = 0.0) -> WalkResult:
+                      hip_fraction: float = 0.6, rtol: float = 1e-4, x_start: float = 0.0) -> WalkResult:
     """Walk toward a moving obstacle, step over it, take a short step, resume normal walking.
 
     * Normal gait while the gap d_o from the front foot to the obstacle's near edge exceeds ``detect`` (m).
