@@ -78,6 +78,7 @@ class StepoverSettings:
     n_after: int = 3                          # normal steps after the short gait
     n_normal_cycle: int = 6                   # steps of pure normal walking (return map)
     demo_height: float = 0.2                  # m, obstacle height of the stick plots (0.3 m fails, see text)
+    anim_fps: float = 12.0
     # success study
     study_seeds: int = 20
     study_lengths: tuple[float, ...] = (0.1, 0.2, 0.3)
@@ -707,3 +708,233 @@ def fig6_29(seeds=None) -> Result:
                 ax.axvspan(st.t0, st.t0 + st.duration, color="0.9", zorder=0)
     axes[-1].set_xlabel("time (s)")
     return Result(plotting.stamp(fig, seeds=[0]))
+
+
+# ============================================================================ with vs without adaptation (Fig 6.30), animation
+
+def frames(res, fps: float) -> list[tuple[float, dict[str, np.ndarray], str]]:
+    """(time, world points, swing leg) on a uniform time grid (linear interpolation of θ within each step)."""
+    out = []
+    rb = robot()
+    for st in res.steps:
+        n = max(2, int(np.ceil(st.duration * fps)))
+        for tt in np.linspace(0.0, st.duration, n, endpoint=False):
+            th = np.array([np.interp(tt, st.t, st.theta[:, k]) for k in range(5)])
+            p = rb.points(th)
+            out.append((st.t0 + tt, {k: v + np.array([st.stance_x, 0.0]) for k, v in p.items()}, st.swing_leg))
+    if res.steps:
+        st = res.steps[-1]
+        p = rb.points(st.theta[-1])
+        out.append((st.t0 + st.duration, {k: v + np.array([st.stance_x, 0.0]) for k, v in p.items()}, st.swing_leg))
+    return out
+
+
+def animation(res, fps: float | None = None, dpi: int = 72):
+    """matplotlib FuncAnimation of an episode (robot + moving obstacle); display with ``.to_jshtml()``."""
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    fps = S.anim_fps if fps is None else fps
+    fr = frames(res, fps)
+    fig, ax = plt.subplots(figsize=(7, 2.6), dpi=dpi)
+    xs = np.concatenate([[f[1]["stance_foot"][0], f[1]["swing_foot"][0]] for f in fr])
+    x_lo, x_hi = float(xs.min()) - 0.5, float(max(xs.max(), res.obstacle["x0"] if res.obstacle else 0)) + 0.5
+
+    def draw(i):
+        ax.clear()
+        t, p, leg = fr[i]
+        if res.obstacle is not None:
+            draw_obstacle(ax, res.obstacle, t, alpha=0.6)
+        draw_robot(ax, p, leg)
+        ax.axhline(0, color="k", lw=0.8)
+        ax.set_xlim(x_lo, x_hi)
+        ax.set_ylim(-0.05, 1.5)
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:.2f} s", fontsize=9)
+        ax.set_xlabel("x (m)")
+        return []
+
+    anim = FuncAnimation(fig, draw, frames=len(fr), interval=1000 / fps, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def write_gif(anim, name: str = "fig6.30_walk.gif", fps: float | None = None) -> Any:
+    """Write the animation as a GIF to ``build/reproduced/`` atomically (temporary file, then rename)."""
+    import os
+    import tempfile
+
+    from matplotlib.animation import PillowWriter
+
+    out = config.BUILD_DIR / "reproduced"
+    out.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(suffix=".gif", dir=out)
+    os.close(fd)
+    try:
+        anim.save(tmp, writer=PillowWriter(fps=S.anim_fps if fps is None else fps))
+        os.replace(tmp, out / name)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return out / name
+
+
+@register("fig6.30", kind="figure", chapter=6, title="Without (a) vs with (b) step-length adaptation")
+def fig6_30(seeds=None, gif: bool = True) -> Result:
+    seeds = _seeds(seeds, S.study_seeds)
+    Lo, ho = S.recorded_length, S.obstacle_height
+    no = episodes(seeds, Lo, ho, False, S)
+    yes = episodes(seeds, Lo, ho, True, S)
+    yes_demo = episodes(seeds, Lo, S.demo_height, True, S)
+    a = run_episode(seeds[0], Lo, ho, adapt=False, keep=True)
+    b = demo()
+    fig, axes = plotting.subplots(2, 1, figsize=(9, 4.6))
+    for ax, ep, lab in ((axes[0], a, "(a) without step-length adaptation"), (axes[1], b, "(b) with SOFQL adaptation")):
+        res = ep["result"]
+        last = res.steps[-1]
+        stick_plot(ax, res, robot(), kinds=[last.kind], per_step=4)
+        state = (f"collision at t = {ep['collision_time']:.2f} s" if ep["collided"] else
+                 f"no collision, stepped over; end t = {ep['t_end']:.2f} s")
+        ax.set_title(f"{lab}: obstacle {ep['length']} × {ep['height']} m at {ep['speed']:.3f} m/s — {state}", fontsize=9)
+    times = np.array([e["collision_time"] for e in no if e["collided"]])
+    values = [Value("fig6.30a.crash_time", float(times.mean()) if times.size else float("nan"),
+                    spread=float(times.std()) if times.size else None, seeds=seeds,
+                    detail=f"normal gait {S.normal_gait} throughout, obstacle {Lo} × {ho} m, gap {S.d0} m after "
+                           f"{S.n_normal} normal steps; collisions in {times.size}/{len(no)} episodes")]
+    k = sum(e["success"] for e in yes)
+    kd = sum(e["success"] for e in yes_demo)
+    n = len(yes)
+    ok = k > n / 2 and stats.binomtest(k, n, 0.5, alternative="greater").pvalue < 0.05
+    phases = pd.Series([e["collision_phase"] for e in yes if e["collided"]]).value_counts().to_dict()
+    values.append(Value("fig6.30b.avoids_obstacle", bool(ok), seeds=seeds,
+                        detail=f"obstacle {Lo} × {ho} m: stepped over without collision in {k}/{n} episodes "
+                               f"(collisions by phase {phases}); with a {S.demo_height} m high obstacle: {kd}/{len(yes_demo)}",
+                        verdict=repro.QUAL_YES if ok else repro.QUAL_NO))
+    anim = animation(b["result"])
+    extras: dict[str, Any] = {"animation": anim, "without": [{k2: v for k2, v in e.items() if k2 != "result"} for e in no],
+                              "with": [{k2: v for k2, v in e.items() if k2 != "result"} for e in yes],
+                              "with_demo_height": [{k2: v for k2, v in e.items() if k2 != "result"} for e in yes_demo]}
+    if gif:
+        extras["gif"] = write_gif(anim)
+    return Result(plotting.stamp(fig, seeds=seeds), values, extras=extras)
+
+
+# ============================================================================ success study (§6.5 claims)
+
+def wilson(k: int, n: int) -> tuple[float, float]:
+    """95 % Wilson score interval of a success fraction (SciPy's ``binomtest(...).proportion_ci``)."""
+    if n == 0:
+        return float("nan"), float("nan")
+    ci = stats.binomtest(int(k), int(n)).proportion_ci(confidence_level=0.95, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def cochran_armitage(scores: Sequence[float], successes: Sequence[int], trials: Sequence[int]) -> tuple[float, float, float]:
+    """Cochran–Armitage trend test: (z, one-sided p for a decreasing trend, one-sided p for an increasing trend).
+
+    z = Σ x_i (k_i − n_i p̄) / sqrt(p̄ (1 − p̄) [Σ n_i x_i² − (Σ n_i x_i)² / N]); NaN when all outcomes are equal.
+    """
+    x, k, n = (np.asarray(a, dtype=float) for a in (scores, successes, trials))
+    if not (x.shape == k.shape == n.shape) or x.ndim != 1 or np.any(k < 0) or np.any(k > n):
+        raise ValueError("scores, successes and trials must be 1-D of equal length with 0 <= k <= n")
+    N = n.sum()
+    pbar = k.sum() / N
+    var = pbar * (1 - pbar) * (np.sum(n * x**2) - np.sum(n * x) ** 2 / N)
+    if var <= 0:
+        return float("nan"), float("nan"), float("nan")
+    z = float(np.sum(x * (k - n * pbar)) / np.sqrt(var))
+    return z, float(stats.norm.cdf(z)), float(stats.norm.sf(z))
+
+
+def _study_one(seed: int, conditions: tuple[tuple[float, float, float], ...], s: StepoverSettings) -> list[dict[str, Any]]:
+    out = []
+    for length, height, speed in conditions:
+        e = run_episode(seed, length, height, speed=speed if speed > 0 else None, s=s)
+        out.append({"cond": (length, height, speed),
+                    **{k: e[k] for k in ("seed", "length", "height", "speed", "success", "collided", "collision_phase")}})
+    return out
+
+
+def study_conditions(s: StepoverSettings | None = None) -> dict[str, list[tuple[float, float, float]]]:
+    """One-factor sweeps: length (at the demo height), height (at the recorded length), speed (both)."""
+    s = S if s is None else s
+    return {"length": [(L, s.demo_height, 0.0) for L in s.study_lengths],
+            "height": [(s.recorded_length, h, 0.0) for h in s.study_heights],
+            "speed": [(s.recorded_length, s.demo_height, v) for v in s.study_speeds]}
+
+
+@lru_cache(maxsize=2)
+def _study(seeds: tuple[int, ...], s: StepoverSettings) -> pd.DataFrame:
+    conds = study_conditions(s)
+    flat = tuple(dict.fromkeys(c for cs in conds.values() for c in cs))
+    rows = [r for per_seed in map_seeds(_study_one, seeds, flat, s) for r in per_seed]
+    return pd.DataFrame(rows)
+
+
+def study_table(df: pd.DataFrame) -> pd.DataFrame:
+    """Success counts with Wilson intervals per sweep level."""
+    rows = []
+    for factor, conds in study_conditions().items():
+        for length, height, speed in conds:
+            if factor == "speed" and speed == 0:
+                continue
+            sel = df[df["cond"] == (length, height, speed)]
+            k, n = int(sel["success"].sum()), len(sel)
+            lo, hi = wilson(k, n)
+            rows.append({"sweep": factor, "length (m)": length, "height (m)": height,
+                         "speed (m/s)": speed if speed > 0 else f"N({S.v_mean:g}, {S.v_sigma:g}²)",
+                         "successes": k, "episodes": n, "rate": k / n if n else float("nan"), "Wilson 95% low": lo,
+                         "Wilson 95% high": hi})
+    return pd.DataFrame(rows)
+
+
+CLAIMS = {"length": ("sec6.5.success_vs_obstacle_length", "decreasing"),
+          "height": ("sec6.5.success_vs_obstacle_height", "decreasing")}
+
+
+def trend_verdicts(table: pd.DataFrame, seeds: tuple[int, ...]) -> list[Value]:
+    """§6.5: success falls with obstacle length and with obstacle height — one-sided Cochran–Armitage tests."""
+    out = []
+    for factor, (rid, direction) in CLAIMS.items():
+        t = table[table["sweep"] == factor]
+        col = "length (m)" if factor == "length" else "height (m)"
+        z, p_dec, p_inc = cochran_armitage(t[col].to_numpy(float), t["successes"].to_numpy(int), t["episodes"].to_numpy(int))
+        p = p_dec if direction == "decreasing" else p_inc
+        rates = ", ".join(f"{x:g} m: {k}/{n}" for x, k, n in zip(t[col], t["successes"], t["episodes"], strict=True))
+        if not np.isfinite(z):
+            verdict, reason = repro.INCONCLUSIVE, f"all episodes have the same outcome ({rates}); no trend is measurable"
+        elif p < 0.05:
+            verdict, reason = repro.QUAL_YES, ""
+        elif (1 - p) < 0.05:
+            verdict, reason = repro.QUAL_NO, ""
+        else:
+            need = int(np.ceil(len(seeds) * (1.645 / abs(z)) ** 2)) if z != 0 else -1
+            verdict = repro.INCONCLUSIVE
+            reason = (f"one-sided Cochran–Armitage p = {p:.3g} with {len(seeds)} seeds per level"
+                      + (f"; if the observed trend held, about {need} seeds per level would reach p < 0.05"
+                         if need > 0 and ((z < 0) == (direction == "decreasing")) else "; the observed trend points the other way or is zero"))
+        out.append(Value(rid, bool(verdict == repro.QUAL_YES), seeds=seeds,
+                         detail=f"success per level: {rates}; Cochran–Armitage z = {z:.3g}, one-sided p ({direction}) = {p:.3g}",
+                         verdict=verdict, reason=reason))
+    return out
+
+
+@register("fig6.x_success", kind="figure", chapter=6, title="Success rate against obstacle length, height and speed (Wilson 95 % CIs)")
+def fig6_x_success(seeds=None) -> Result:
+    seeds = _seeds(seeds, S.study_seeds)
+    df = _study(seeds, S)
+    table = study_table(df)
+    sweeps = [f for f in ("length", "height", "speed") if (table["sweep"] == f).any()]
+    fig, axes = plotting.subplots(1, len(sweeps), figsize=(3.2 * len(sweeps), 3.0), sharey=True, squeeze=False)
+    for ax, f in zip(axes[0], sweeps, strict=True):
+        t = table[table["sweep"] == f]
+        col = {"length": "length (m)", "height": "height (m)", "speed": "speed (m/s)"}[f]
+        x = t[col].to_numpy(float)
+        ax.errorbar(x, t["rate"], yerr=[t["rate"] - t["Wilson 95% low"], t["Wilson 95% high"] - t["rate"]], fmt="o-", capsize=3)
+        ax.set_xlabel(f"obstacle {col}")
+        ax.set_ylim(-0.05, 1.05)
+        fixed = t.iloc[0]
+        ax.set_title({"length": f"height {fixed['height (m)']} m", "height": f"length {fixed['length (m)']} m",
+                      "speed": f"{fixed['length (m)']} × {fixed['height (m)']} m"}[f], fontsize=9)
+    axes[0][0].set_ylabel("success rate")
+    return Result(plotting.stamp(fig, seeds=seeds), trend_verdicts(table, seeds), extras={"table": table, "episodes": df})
