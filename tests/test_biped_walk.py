@@ -149,3 +149,66 @@ def test_bad_step_is_rejected(robot):
     th, dth = walk.initial_state(0.5, robot.params.l1, robot.params.l2)
     with pytest.raises(ValueError, match="must land ahead"):
         walk.simulate_step(robot, th, dth, (-0.6, 0.6, 0.1))
+
+
+# ---------------------------------------------------------------------------- experiment helpers (ch06_stepover)
+
+def test_cochran_armitage_matches_pearson_identity():
+    """z² of the Cochran–Armitage test equals N r², r = Pearson correlation of score and outcome."""
+    from scipy import stats
+
+    from thesis_lib.experiments.ch06_stepover import cochran_armitage
+
+    x, k, n = np.array([0.1, 0.2, 0.3]), np.array([9, 6, 2]), np.array([10, 10, 10])
+    z, p_dec, p_inc = cochran_armitage(x, k, n)
+    scores = np.repeat(x, n)
+    outcome = np.concatenate([np.r_[np.ones(ki), np.zeros(ni - ki)] for ki, ni in zip(k, n, strict=True)])
+    r = stats.pearsonr(scores, outcome).statistic
+    assert z**2 == pytest.approx(n.sum() * r**2, rel=1e-9)
+    assert z < 0 and p_dec < 0.05 and p_inc > 0.95
+    assert np.isnan(cochran_armitage(x, n, n)[0])     # all successes: no trend measurable
+    with pytest.raises(ValueError):
+        cochran_armitage(x, n + 1, n)
+
+
+def test_wilson_interval_contains_the_rate_and_is_inside_0_1():
+    from thesis_lib.experiments.ch06_stepover import wilson
+
+    lo, hi = wilson(0, 5)
+    assert lo == pytest.approx(0.0, abs=1e-12) and 0 < hi < 1
+    lo, hi = wilson(7, 10)
+    assert lo < 0.7 < hi
+    # textbook value: 7/10 -> (0.3968, 0.8922)
+    assert (lo, hi) == pytest.approx((0.3968, 0.8922), abs=5e-4)
+
+
+def test_convergence_episode_finds_the_settling_point():
+    from thesis_lib.experiments.ch06_stepover import convergence_episode
+
+    x = np.r_[np.full(50, 1.0), np.zeros(250)]
+    e = convergence_episode(x, window=10, frac=0.25)
+    assert 50 <= e <= 60
+    # a run that never quiets down (a late burst) does not converge before the burst
+    late = np.r_[np.full(200, 0.1), np.full(100, 1.0)]
+    assert convergence_episode(late, window=10, frac=0.25) > 200
+    with pytest.raises(ValueError):
+        convergence_episode(np.ones(5), window=10)
+
+
+def test_best_gaits_marks_untrained_rules():
+    from thesis_lib.experiments.ch06_stepover import best_gaits
+
+    q = np.zeros((15, 5))
+    q[0, 2] = 1.0
+    g = best_gaits(q)
+    assert g.shape == (5, 3) and g[0, 0] == 3 and g[0, 1] == 0
+
+
+def test_step_over_episode_is_deterministic_for_a_seed():
+    from thesis_lib.experiments.ch06_stepover import S, run_episode
+
+    a = run_episode(3, 0.1, 0.2, s=S, keep=True)
+    b = run_episode(3, 0.1, 0.2, s=S, keep=True)
+    assert a["speed"] == b["speed"] and a["success"] == b["success"]
+    ta, tb = a["result"].series(), b["result"].series()
+    assert all(np.array_equal(u, v) for u, v in zip(ta, tb, strict=True))

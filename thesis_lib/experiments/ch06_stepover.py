@@ -86,7 +86,7 @@ class StepoverSettings:
     study_speeds: tuple[float, ...] = (0.1, 0.2, 0.3)
 
 
-SETTINGS = config.Scale(quick=StepoverSettings(seeds=4, study_seeds=2, study_lengths=(0.1, 0.3), study_heights=(0.1, 0.3),
+SETTINGS = config.Scale(quick=StepoverSettings(seeds=4, study_seeds=2, n_after=1, anim_fps=6.0, study_lengths=(0.1, 0.3), study_heights=(0.1, 0.3),
                                                  study_speeds=(0.2,), n_normal_cycle=3), full=StepoverSettings())
 S = SETTINGS.current
 
@@ -791,8 +791,8 @@ def fig6_30(seeds=None, gif: bool = True) -> Result:
     fig, axes = plotting.subplots(2, 1, figsize=(9, 4.6))
     for ax, ep, lab in ((axes[0], a, "(a) without step-length adaptation"), (axes[1], b, "(b) with SOFQL adaptation")):
         res = ep["result"]
-        last = res.steps[-1]
-        stick_plot(ax, res, robot(), kinds=[last.kind], per_step=4)
+        kinds = [res.steps[-1].kind] if ep["collided"] else ["crossing", "short"]
+        stick_plot(ax, res, robot(), kinds=kinds, per_step=4)
         state = (f"collision at t = {ep['collision_time']:.2f} s" if ep["collided"] else
                  f"no collision, stepped over; end t = {ep['t_end']:.2f} s")
         ax.set_title(f"{lab}: obstacle {ep['length']} × {ep['height']} m at {ep['speed']:.3f} m/s — {state}", fontsize=9)

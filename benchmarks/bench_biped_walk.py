@@ -1,0 +1,52 @@
+"""Benchmark of one whole step-over episode on the dynamic biped (run: .venv/bin/python benchmarks/bench_biped_walk.py).
+
+Reports simulated seconds per wall second (target ≥ 100× real time) for the closed-loop episode of
+:func:`thesis_lib.experiments.ch06_stepover.run_episode` (learner training included, then the walk), and, as a
+reference in the same run, the same walk with the library's plain ``ComputedTorque`` (two model calls per
+torque) instead of :class:`~thesis_lib.robots.biped.walk.FusedComputedTorque`, and with a tighter tolerance.
+Wall-clock on a shared machine: compare ratios.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from thesis_lib.experiments import ch06_stepover as E
+from thesis_lib.robots.biped import walk
+from thesis_lib.robots.biped.control import ComputedTorque
+
+TARGET = 100.0
+
+
+def _episode(rtol: float | None = None) -> tuple[float, float]:
+    s = E.S if rtol is None else E.replace(E.S, rtol=rtol)
+    t0 = time.perf_counter()
+    ep = E.run_episode(0, s.recorded_length, s.demo_height, s=s)
+    return ep["t_end"], time.perf_counter() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeat", type=int, default=2)
+    args = ap.parse_args()
+    E.robot()
+    _episode()  # warm up (lambdified model, caches)
+    best = min((_episode() for _ in range(args.repeat)), key=lambda x: x[1])
+    sim, wall = best
+    print(f"step-over episode (obstacle {E.S.recorded_length} × {E.S.demo_height} m, rtol {E.S.rtol:g}):")
+    print(f"  simulated {sim:.2f} s in {wall:.2f} s wall  ->  {sim / wall:6.1f}× real time  (target ≥ {TARGET:g}×)")
+    sim2, wall2 = _episode(rtol=1e-6)
+    print(f"  reference rtol 1e-6          ->  {sim2 / wall2:6.1f}× real time  (ratio {wall2 / wall:.2f})")
+    fused = walk.FusedComputedTorque
+    walk.FusedComputedTorque = ComputedTorque  # type: ignore[misc]
+    try:
+        sim3, wall3 = _episode()
+    finally:
+        walk.FusedComputedTorque = fused  # type: ignore[misc]
+    print(f"  reference plain ComputedTorque -> {sim3 / wall3:6.1f}× real time  (ratio {wall3 / wall:.2f})")
+    print(f"  target met: {sim / wall >= TARGET}")
+
+
+if __name__ == "__main__":
+    main()
