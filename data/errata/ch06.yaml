@@ -220,3 +220,79 @@
     of 6.2), so D/E are the swing leg (inventory C18)
   choice: 'pending: chapter 6 not yet reproduced'
   checked_in: ch06_biped_model.ipynb
+- where: §6.4 obstacle length (L2361 vs L2363)
+  printed: "'The length of obstacle is equal 0.2m' and, two sentences later, 'The obstacle length is equal 0.1m'"
+  problem: two different obstacle lengths for the same example (inventory C12)
+  choice: both are run for the learner (Table 6.3 agreement and Fig 6.22 shown for each); the registry rows are
+    recorded for 0.1 m, the length printed beside the training settings; the step-over study also sweeps the length
+    (ch06_stepover.tab6_3, fig6_22, fig6_x_success)
+  checked_in: ch06_stepover.ipynb
+- where: §6.4 membership functions of v_o and d_o
+  printed: 3 (v_o) and 5 (d_o) triangular MFs, 15 rules; no centres or ranges
+  problem: with training speeds N(0.2, 0.02²) m/s, MFs spread from 0 m/s would leave the 'small' column almost
+    untrained
+  choice: 'two readings, both shown: ''train'' (v_o centres at μ − 3σ, μ, μ + 3σ; used for the registry) and ''zero''
+    (0 … 0.4 m/s, the §6.3.1.3 range); d_o uniform on [0, 1.5] m (ch06_stepover.v_partition, tab6_3)'
+  checked_in: ch06_stepover.ipynb
+- where: §6.4 learner parameters
+  printed: "'designed according the algorithm which proposed in chapter 5'"
+  problem: γ, β, exploration and the SOFQL database density are not restated, nor the reward
+  choice: the Chapter 5 planner unchanged (rl.planner.FootstepPlanner, SOFQL, γ = 0.8, β = 0.1, ε = 0.1, density
+    0.05, rewards of eqs 5.14–5.15 on the kinematic step-over task of rl.stepover) with the Table 6.2 gaits as whole
+    actions
+  checked_in: ch06_stepover.ipynb
+- where: Fig 6.22 ('converges toward 0 quickly within 100 episodes')
+  printed: no convergence criterion
+  problem: single ε-greedy episodes keep non-zero ΔQ, so 'converges' needs a definition; the verdict depends on it
+  choice: rolling mean (20 episodes) of ΣΔQ within ±0.25 × its peak, tested over seeds with a binomial test, plus a
+    sensitivity table of six criteria; the row is inconclusive when the criteria disagree
+    (ch06_stepover.convergence_episode, convergence_sensitivity; tests/test_biped_walk.py)
+  checked_in: ch06_stepover.ipynb
+- where: Table 6.2 maximum heights vs the leg length
+  printed: h_m = 0.32 … 0.62 m with step lengths 0.48 … 0.61 m; the robot's leg length is never given
+  problem: on RABBIT's 0.8 m leg the swing-leg IK is reachable for all five gaits, but Gaits 3–5 need a swing-knee
+    flexion above 135° (computed table)
+  choice: the gaits are simulated as printed (not rescaled); the feasibility table reports the knee and hip
+    excursions, the leg scale that would bring each gait under 135° and the height scale that would do so with
+    RABBIT's leg (ch06_stepover.tab6_x_gait_feasibility)
+  checked_in: ch06_stepover.ipynb
+- where: §6.4 support exchange
+  printed: instantaneous double support, no impact model
+  problem: a dynamic walk needs the velocity change at touchdown
+  choice: rigid impact map in extended coordinates (Westervelt et al. 2007) followed by the leg relabelling;
+    angular momentum about the new stance foot is conserved (walk.impact_map; tests/test_biped_walk.py)
+  checked_in: ch06_stepover.ipynb
+- where: eq 6.86 straight stance leg, across steps
+  printed: the stance leg is straight (hip at (l1 + l2)(sin θ1, cos θ1))
+  problem: with 0.5 m strides on a 0.8 m leg the landing leg arrives bent, so the next stance leg cannot start
+    straight without a jump of the hip
+  choice: the hip moves on a straight line at constant speed from where it is to 0.6 L ahead of the stance foot, at
+    the straight-leg height minus 2 cm (at most 0.73 m); the stance knee bends accordingly (walk.step_samples)
+  checked_in: ch06_stepover.ipynb
+- where: §6.4 normal walking and the short gait after the obstacle
+  printed: "'several walking gait before obstacle detecting'; 'the legs are next to each other and it should step a
+    short gait'"
+  problem: neither the normal gait nor the short gait is given
+  choice: normal gait = Gait 1's L_s and T_s with the 0.085 m foot lift of Table 6.1's normal steps; after the
+    crossing step the trailing leg swings over the obstacle with the crossing gait's height and duration and lands
+    0.1 m ahead of the front foot; then normal walking (walk.step_over_episode, ch06_stepover.SETTINGS)
+  checked_in: ch06_stepover.ipynb
+- where: Fig 6.28 'ankle'
+  printed: phase planes of ankle, knee and hip
+  problem: the robot has no feet (inventory C17)
+  choice: the 'ankle' is the stance shank angle θ1 from the vertical; knee and hip are the relative stance-leg joint
+    angles (ch06_stepover.fig6_28)
+  checked_in: ch06_stepover.ipynb
+- where: Fig 6.30(a) crash at t = 6.4 s
+  printed: the crash time, without the gait, speed or distance of that run
+  problem: the time depends on the start distance and the gait
+  choice: normal gait throughout, obstacle 0.1 × 0.3 m, placed so that the gap is 1.5 m after three normal steps;
+    our crash time is reported as it comes out (ch06_stepover.fig6_30)
+  checked_in: ch06_stepover.ipynb
+- where: §6.4 obstacle height of the demonstration (Figs 6.23–6.29)
+  printed: obstacle height 0.3 m
+  problem: on RABBIT's leg the learned gaits collide with a 0.3 m obstacle (swing or trailing shank), so the stick
+    plots would only show crashes
+  choice: stick plots, phase planes and joint trajectories use a 0.2 m high obstacle (stated on every figure); the
+    0.3 m case is in Fig 6.30 and in the success study
+  checked_in: ch06_stepover.ipynb

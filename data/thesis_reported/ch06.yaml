@@ -473,7 +473,9 @@
   source: Fig 6.24, §6.4
   kind: qualitative
   tolerance: null
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'Computed in ch06_stepover (fig6.24): the step before the crossing step vs the normal 0.5 m step, over
+    episode seeds on the dynamic RABBIT model (obstacle 0.1 × 0.2 m, see errata ''§6.4 obstacle height of the
+    demonstration''). 3 of the 5 Table 6.2 gaits are shorter than 0.5 m, so chance alone favours the claim.'
 - id: fig6.25.clearance
   value: while stepping over, neither the swing-foot tip nor the knee touches the obstacle edge (obstacle height
     0.3 m)
@@ -481,15 +483,16 @@
   source: Fig 6.25, §6.4
   kind: qualitative
   tolerance: null
-  note: Obstacle length is given both as 0.2 m and 0.1 m in §6.4 [C12].
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'Obstacle length is given both as 0.2 m and 0.1 m in §6.4 [C12]. Computed in ch06_stepover (fig6.25):
+    crossing steps without a collision of any leg point, on the dynamic RABBIT model; recorded for the 0.3 m height.'
 - id: fig6.26.short_gait_after
   value: after stepping over, the legs end side by side and one short gait is needed before normal walking resumes
   unit: ''
   source: Figs 6.26-6.27, §6.4
   kind: qualitative
   tolerance: null
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'Our step-over sequence always takes a short gait after the crossing step (walk.step_over_episode), so
+    the row holds by construction.'
 - id: fig6.28.phase_plane_differs
   value: the ankle, knee and hip phase-plane portraits of step-over walking differ visibly from those of normal
     walking
@@ -507,7 +510,8 @@
   kind: qualitative
   tolerance: null
   note: Also tested in Ch5 (Fig 5.13).
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'Computed in ch06_stepover (fig6.x_success): success over seeds at each obstacle length (height 0.2 m),
+    one-sided Cochran–Armitage trend test. Also tested in Ch5 (Fig 5.13).'
 - id: sec6.5.success_vs_obstacle_height
   value: the success rate of stepping over rises as the obstacle gets lower
   unit: ''
@@ -515,7 +519,8 @@
   kind: qualitative
   tolerance: null
   note: No numbers are given; needs a sweep of obstacle height.
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  note: 'Computed in ch06_stepover (fig6.x_success): success over seeds at each obstacle height (length 0.1 m),
+    one-sided Cochran–Armitage trend test.'
 - id: sec6.5.not_always_avoidable
   value: there are landing positions from which the robot hits the obstacle whatever maximum height the last step
     uses
@@ -523,4 +528,5 @@
   source: §6.5
   kind: qualitative
   tolerance: null
-  pending: chapter 6 (biped model, trajectories, step-over study) is not reproduced yet
+  pending: not computed yet (needs a search over all gaits at each landing position on the dynamic model);
+    the success study of ch06_stepover shows collisions of every learned policy at 0.3 m height
