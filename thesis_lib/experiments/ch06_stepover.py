@@ -846,11 +846,12 @@ def cochran_armitage(scores: Sequence[float], successes: Sequence[int], trials: 
     return z, float(stats.norm.cdf(z)), float(stats.norm.sf(z))
 
 
-def _study_one(seed: int, conditions: tuple[tuple[float, float, float], ...], s: StepoverSettings) -> list[dict[str, Any]]:
+def _study_one(seed: int, conditions: tuple[tuple[float, float, float], ...], s: StepoverSettings,
+               keep_seed: int = 0) -> list[dict[str, Any]]:
     out = []
     for length, height, speed in conditions:
-        e = run_episode(seed, length, height, speed=speed if speed > 0 else None, s=s)
-        out.append({"cond": (length, height, speed),
+        e = run_episode(seed, length, height, speed=speed if speed > 0 else None, s=s, keep=seed == keep_seed)
+        out.append({"cond": (length, height, speed), "result": e.get("result"),
                     **{k: e[k] for k in ("seed", "length", "height", "speed", "success", "collided", "collision_phase")}})
     return out
 
@@ -867,7 +868,7 @@ def study_conditions(s: StepoverSettings | None = None) -> dict[str, list[tuple[
 def _study(seeds: tuple[int, ...], s: StepoverSettings) -> pd.DataFrame:
     conds = study_conditions(s)
     flat = tuple(dict.fromkeys(c for cs in conds.values() for c in cs))
-    rows = [r for per_seed in map_seeds(_study_one, seeds, flat, s) for r in per_seed]
+    rows = [r for per_seed in map_seeds(_study_one, seeds, flat, s, keep_seed=seeds[0]) for r in per_seed]
     return pd.DataFrame(rows)
 
 
@@ -938,3 +939,21 @@ def fig6_x_success(seeds=None) -> Result:
                       "speed": f"{fixed['length (m)']} × {fixed['height (m)']} m"}[f], fontsize=9)
     axes[0][0].set_ylabel("success rate")
     return Result(plotting.stamp(fig, seeds=seeds), trend_verdicts(table, seeds), extras={"table": table, "episodes": df})
+
+
+def outcome_grid(df: pd.DataFrame):
+    """Static grid for readers of the HTML book: the crossing of the first seed in every study condition."""
+    kept = df[df["result"].notna()].drop_duplicates("cond")
+    n = len(kept)
+    ncol = min(3, n)
+    nrow = int(np.ceil(n / ncol))
+    fig, axes = plotting.subplots(nrow, ncol, figsize=(3.3 * ncol, 2.4 * nrow), squeeze=False)
+    for ax, (_, r) in zip(axes.ravel(), kept.iterrows()):
+        res = r["result"]
+        kinds = [res.steps[-1].kind] if res.collided else ["crossing", "short"]
+        stick_plot(ax, res, robot(), kinds=kinds, per_step=3)
+        state = f"collision ({r['collision_phase']})" if r["collided"] else "stepped over"
+        ax.set_title(f"{r['length']:g} × {r['height']:g} m, {r['speed']:.2f} m/s: {state}", fontsize=8)
+    for ax in axes.ravel()[n:]:
+        ax.axis("off")
+    return plotting.stamp(fig, seeds=[int(kept["seed"].iloc[0])] if n else None)
