@@ -75,7 +75,7 @@ class StepoverSettings:
     rtol: float = 1e-4
     n_normal: int = 3                         # normal steps before the planner takes over (gap = d0 then)
     short_length: float = 0.1                 # m, the short gait after stepping over (legs side by side)
-    n_after: int = 3                          # normal steps after the short gait
+    n_after: int = 2                          # normal steps after the short gait
     n_normal_cycle: int = 6                   # steps of pure normal walking (return map)
     demo_height: float = 0.2                  # m, obstacle height of the stick plots (0.3 m fails, see text)
     anim_fps: float = 12.0
@@ -83,11 +83,11 @@ class StepoverSettings:
     study_seeds: int = 20
     study_lengths: tuple[float, ...] = (0.1, 0.2, 0.3)
     study_heights: tuple[float, ...] = (0.1, 0.2, 0.3)
-    study_speeds: tuple[float, ...] = (0.1, 0.2, 0.3)
+    study_speeds: tuple[float, ...] = (0.1, 0.3)   # plus the §6.4 law around 0.2
 
 
 SETTINGS = config.Scale(quick=StepoverSettings(seeds=4, study_seeds=2, n_after=1, anim_fps=6.0, study_lengths=(0.1, 0.3), study_heights=(0.1, 0.3),
-                                                 study_speeds=(0.2,), n_normal_cycle=3), full=StepoverSettings())
+                                                 study_speeds=(), n_normal_cycle=3), full=StepoverSettings())
 S = SETTINGS.current
 
 
@@ -452,20 +452,24 @@ def run_episode(seed: int, length: float, height: float, *, speed: float | None 
     return out
 
 
-def _run_episode_seed(seed: int, length: float, height: float, adapt: bool, s: StepoverSettings) -> dict[str, Any]:
-    return run_episode(seed, length, height, adapt=adapt, s=s)
+def _run_episode_seed(seed: int, length: float, height: float, adapt: bool, s: StepoverSettings, speed: float | None,
+                      keep_seed: int) -> dict[str, Any]:
+    return run_episode(seed, length, height, adapt=adapt, s=s, speed=speed, keep=seed == keep_seed)
 
 
 @lru_cache(maxsize=32)
-def episodes(seeds: tuple[int, ...], length: float, height: float, adapt: bool, s: StepoverSettings) -> tuple[dict[str, Any], ...]:
-    """Summaries of one episode per seed (cached)."""
-    return tuple(map_seeds(_run_episode_seed, seeds, length, height, adapt, s))
+def episodes(seeds: tuple[int, ...], length: float, height: float, adapt: bool, s: StepoverSettings,
+             speed: float | None = None) -> tuple[dict[str, Any], ...]:
+    """One episode per seed (cached; the first seed keeps its full trajectory). ``speed`` None: drawn per seed."""
+    return tuple(map_seeds(_run_episode_seed, seeds, length, height, adapt, s, speed, seeds[0]))
 
 
 @lru_cache(maxsize=8)
 def demo(height: float | None = None, adapt: bool = True, seed: int = 0) -> dict[str, Any]:
     """The episode the stick plots show (seed 0; ``height`` default: ``S.demo_height``)."""
     h = S.demo_height if height is None else float(height)
+    if seed == 0:  # shared with the seed ensembles (cached)
+        return episodes(_seeds(None, S.study_seeds), S.recorded_length, h, adapt, S)[0]
     return run_episode(seed, S.recorded_length, h, adapt=adapt, keep=True)
 
 
@@ -786,7 +790,7 @@ def fig6_30(seeds=None, gif: bool = True) -> Result:
     no = episodes(seeds, Lo, ho, False, S)
     yes = episodes(seeds, Lo, ho, True, S)
     yes_demo = episodes(seeds, Lo, S.demo_height, True, S)
-    a = run_episode(seeds[0], Lo, ho, adapt=False, keep=True)
+    a = no[0]
     b = demo()
     fig, axes = plotting.subplots(2, 1, figsize=(9, 4.6))
     for ax, ep, lab in ((axes[0], a, "(a) without step-length adaptation"), (axes[1], b, "(b) with SOFQL adaptation")):
@@ -846,29 +850,24 @@ def cochran_armitage(scores: Sequence[float], successes: Sequence[int], trials: 
     return z, float(stats.norm.cdf(z)), float(stats.norm.sf(z))
 
 
-def _study_one(seed: int, conditions: tuple[tuple[float, float, float], ...], s: StepoverSettings,
-               keep_seed: int = 0) -> list[dict[str, Any]]:
-    out = []
-    for length, height, speed in conditions:
-        e = run_episode(seed, length, height, speed=speed if speed > 0 else None, s=s, keep=seed == keep_seed)
-        out.append({"cond": (length, height, speed), "result": e.get("result"),
-                    **{k: e[k] for k in ("seed", "length", "height", "speed", "success", "collided", "collision_phase")}})
-    return out
-
-
 def study_conditions(s: StepoverSettings | None = None) -> dict[str, list[tuple[float, float, float]]]:
-    """One-factor sweeps: length (at the demo height), height (at the recorded length), speed (both)."""
+    """One-factor sweeps: length (at the demo height), height (at the recorded length), speed (both). Speed 0 stands
+    for the §6.4 law N(μ, σ²) (a fresh speed per seed)."""
     s = S if s is None else s
     return {"length": [(L, s.demo_height, 0.0) for L in s.study_lengths],
             "height": [(s.recorded_length, h, 0.0) for h in s.study_heights],
-            "speed": [(s.recorded_length, s.demo_height, v) for v in s.study_speeds]}
+            "speed": sorted([(s.recorded_length, s.demo_height, v) for v in s.study_speeds]
+                            + [(s.recorded_length, s.demo_height, 0.0)], key=lambda c: c[2] if c[2] > 0 else s.v_mean)}
 
 
-@lru_cache(maxsize=2)
 def _study(seeds: tuple[int, ...], s: StepoverSettings) -> pd.DataFrame:
     conds = study_conditions(s)
     flat = tuple(dict.fromkeys(c for cs in conds.values() for c in cs))
-    rows = [r for per_seed in map_seeds(_study_one, seeds, flat, s, keep_seed=seeds[0]) for r in per_seed]
+    rows = []
+    for length, height, speed in flat:
+        for e in episodes(seeds, length, height, True, s, speed if speed > 0 else None):
+            rows.append({"cond": (length, height, speed), "result": e.get("result"),
+                         **{k: e[k] for k in ("seed", "length", "height", "speed", "success", "collided", "collision_phase")}})
     return pd.DataFrame(rows)
 
 
@@ -877,13 +876,12 @@ def study_table(df: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for factor, conds in study_conditions().items():
         for length, height, speed in conds:
-            if factor == "speed" and speed == 0:
-                continue
             sel = df[df["cond"] == (length, height, speed)]
             k, n = int(sel["success"].sum()), len(sel)
             lo, hi = wilson(k, n)
             rows.append({"sweep": factor, "length (m)": length, "height (m)": height,
-                         "speed (m/s)": speed if speed > 0 else f"N({S.v_mean:g}, {S.v_sigma:g}²)",
+                         "speed (m/s)": speed if speed > 0 else S.v_mean, "speed law": "fixed" if speed > 0 else
+                         f"N({S.v_mean:g}, {S.v_sigma:g}²)",
                          "successes": k, "episodes": n, "rate": k / n if n else float("nan"), "Wilson 95% low": lo,
                          "Wilson 95% high": hi})
     return pd.DataFrame(rows)
@@ -925,7 +923,7 @@ def fig6_x_success(seeds=None) -> Result:
     seeds = _seeds(seeds, S.study_seeds)
     df = _study(seeds, S)
     table = study_table(df)
-    sweeps = [f for f in ("length", "height", "speed") if (table["sweep"] == f).any()]
+    sweeps = [f for f in ("length", "height", "speed") if (table["sweep"] == f).sum() >= 2]
     fig, axes = plotting.subplots(1, len(sweeps), figsize=(3.2 * len(sweeps), 3.0), sharey=True, squeeze=False)
     for ax, f in zip(axes[0], sweeps, strict=True):
         t = table[table["sweep"] == f]
