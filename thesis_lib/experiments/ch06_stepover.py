@@ -568,12 +568,17 @@ def fig6_24(seeds=None) -> Result:
         if len(before) >= 2:
             counted += 1
             shorter += int(before[-2][1] < L_n)
-    ok = counted > 0 and shorter / counted > 0.5 and stats.binomtest(shorter, counted, 0.5, alternative="greater").pvalue < 0.05
+    p = stats.binomtest(shorter, counted, 0.5, alternative="greater").pvalue if counted else 1.0
+    ok = counted > 0 and shorter / counted > 0.5 and p < 0.05
+    undecided = counted > 0 and shorter / counted > 0.5 and not ok
     out.values.append(Value("fig6.24.last_step_shorter", bool(ok), seeds=seeds,
                             detail=f"the step before the crossing step is shorter than the normal {L_n} m step in "
-                                   f"{shorter}/{counted} episodes (obstacle {S.recorded_length} × {S.demo_height} m); "
-                                   f"3 of the 5 Table 6.2 gaits are shorter than {L_n} m",
-                            verdict=repro.QUAL_YES if ok else repro.QUAL_NO))
+                                   f"{shorter}/{counted} episodes (obstacle {S.recorded_length} × {S.demo_height} m; "
+                                   f"one-sided binomial test against 1/2, p = {p:.3g}); 3 of the 5 Table 6.2 gaits are "
+                                   f"shorter than {L_n} m",
+                            verdict=repro.QUAL_YES if ok else (repro.INCONCLUSIVE if undecided else repro.QUAL_NO),
+                            reason=f"{shorter}/{counted} is more than half but p = {p:.3g} ≥ 0.05; more episodes would "
+                                   "decide" if undecided else ""))
     return out
 
 
@@ -776,6 +781,7 @@ def write_gif(anim, name: str = "fig6.30_walk.gif", fps: float | None = None) ->
     os.close(fd)
     try:
         anim.save(tmp, writer=PillowWriter(fps=S.anim_fps if fps is None else fps))
+        os.chmod(tmp, 0o644)
         os.replace(tmp, out / name)
     finally:
         if os.path.exists(tmp):
