@@ -528,5 +528,5 @@
   source: §6.5
   kind: qualitative
   tolerance: null
-  pending: not computed yet (needs a search over all gaits at each landing position on the dynamic model);
-    the success study of ch06_stepover shows collisions of every learned policy at 0.3 m height
+  note: 'Computed in ch06_stepover (tab6.x_landing): one crossing step of fixed length on the dynamic model, the
+    obstacle placed so the foot lands a given margin beyond its far edge, every Table 6.2 height tried.'

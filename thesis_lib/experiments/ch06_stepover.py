@@ -79,6 +79,8 @@ class StepoverSettings:
     n_normal_cycle: int = 6                   # steps of pure normal walking (return map)
     demo_height: float = 0.2                  # m, obstacle height of the stick plots (0.3 m fails, see text)
     anim_fps: float = 12.0
+    landing_step: tuple[float, float] = (0.55, 0.6)            # m, s: the crossing step of tab6.x_landing
+    landing_margins: tuple[float, ...] = (0.02, 0.05, 0.1, 0.2, 0.3)   # m beyond the far edge at landing
     # success study
     study_seeds: int = 20
     study_lengths: tuple[float, ...] = (0.1, 0.2, 0.3)
@@ -961,3 +963,41 @@ def outcome_grid(df: pd.DataFrame):
     for ax in axes.ravel()[n:]:
         ax.axis("off")
     return plotting.stamp(fig, seeds=[int(kept["seed"].iloc[0])] if n else None)
+
+
+# ============================================================================ landing position vs height (§6.5)
+
+def landing_check(margins: Sequence[float] | None = None, s: StepoverSettings | None = None) -> pd.DataFrame:
+    """One crossing step of a fixed length from the periodic normal state, the obstacle placed so that the foot
+    lands ``margin`` beyond its far edge; every Table 6.2 height is tried. Collision or not per (margin, height)."""
+    from thesis_lib.robots.biped import walk
+
+    s = S if s is None else s
+    margins = s.landing_margins if margins is None else tuple(margins)
+    rb = robot()
+    th, dth = walk.initial_state(s.normal_gait[0], rb.params.l1, rb.params.l2, s.hip_fraction)
+    first = walk.simulate_step(rb, th, dth, s.normal_gait, hip_fraction=s.hip_fraction, rtol=s.rtol)
+    th, dth = first.impact.theta_new, first.impact.dtheta_new
+    L, T = s.landing_step
+    v = s.v_mean
+    rows = []
+    for m in margins:
+        x0 = L - s.recorded_length - m + v * T          # near edge at the start of the step (stance frame)
+        for k, h in enumerate(gaits()[:, 2], start=1):
+            ob = {"x0": x0, "length": s.recorded_length, "height": s.demo_height, "v": -v}
+            st = walk.simulate_step(rb, th, dth, (L, T, h), obstacle=ob, hip_fraction=s.hip_fraction, rtol=s.rtol)
+            rows.append({"landing beyond far edge (m)": m, "gait height": f"Gait{k} ({h:g} m)", "collision": st.event == "obstacle"})
+    return pd.DataFrame(rows).pivot(index="landing beyond far edge (m)", columns="gait height", values="collision")
+
+
+@register("tab6.x_landing", kind="table", chapter=6, title="Collision of one crossing step vs landing position and maximum height")
+def tab6_x_landing(seeds=None) -> Result:
+    t = landing_check()
+    all_hit = t.all(axis=1)
+    some_free = (~t).any(axis=1)
+    ok = bool(all_hit.any() and some_free.any())
+    detail = (f"step L = {S.landing_step[0]} m, T = {S.landing_step[1]} s, obstacle {S.recorded_length} × {S.demo_height} m "
+              f"at {S.v_mean} m/s; every Table 6.2 height collides for landing margins "
+              f"{[float(x) for x in t.index[all_hit]]} m, some height clears for {[float(x) for x in t.index[some_free]]} m")
+    v = Value("sec6.5.not_always_avoidable", ok, detail=detail, verdict=repro.QUAL_YES if ok else repro.QUAL_NO)
+    return Result(t.reset_index(), [v])
