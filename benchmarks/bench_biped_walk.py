@@ -19,11 +19,12 @@ from thesis_lib.robots.biped.control import ComputedTorque
 TARGET = 100.0
 
 
-def _episode(rtol: float | None = None) -> tuple[float, float]:
+def _episode(rtol: float | None = None) -> tuple[float, float, float]:
+    """(simulated s, wall s of the whole episode incl. training the learner, wall s of the walk alone)."""
     s = E.S if rtol is None else E.replace(E.S, rtol=rtol)
     t0 = time.perf_counter()
     ep = E.run_episode(0, s.recorded_length, s.demo_height, s=s)
-    return ep["t_end"], time.perf_counter() - t0
+    return ep["t_end"], time.perf_counter() - t0, ep["wall"]
 
 
 def main() -> None:
@@ -33,18 +34,20 @@ def main() -> None:
     E.robot()
     _episode()  # warm up (lambdified model, caches)
     best = min((_episode() for _ in range(args.repeat)), key=lambda x: x[1])
-    sim, wall = best
+    sim, wall, walk_wall = best
     print(f"step-over episode (obstacle {E.S.recorded_length} × {E.S.demo_height} m, rtol {E.S.rtol:g}):")
-    print(f"  simulated {sim:.2f} s in {wall:.2f} s wall  ->  {sim / wall:6.1f}× real time  (target ≥ {TARGET:g}×)")
-    sim2, wall2 = _episode(rtol=1e-6)
-    print(f"  reference rtol 1e-6          ->  {sim2 / wall2:6.1f}× real time  (ratio {wall2 / wall:.2f})")
+    print(f"  simulated {sim:.2f} s in {wall:.2f} s wall (training included) ->  {sim / wall:6.1f}× real time "
+          f"(target ≥ {TARGET:g}×)")
+    print(f"  walk alone {walk_wall:.2f} s wall                     ->  {sim / walk_wall:6.1f}× real time")
+    sim2, wall2, walk2 = _episode(rtol=1e-6)
+    print(f"  reference rtol 1e-6, walk alone          ->  {sim2 / walk2:6.1f}× real time  (ratio {walk2 / walk_wall:.2f})")
     fused = walk.FusedComputedTorque
     walk.FusedComputedTorque = ComputedTorque  # type: ignore[misc]
     try:
-        sim3, wall3 = _episode()
+        sim3, wall3, walk3 = _episode()
     finally:
         walk.FusedComputedTorque = fused  # type: ignore[misc]
-    print(f"  reference plain ComputedTorque -> {sim3 / wall3:6.1f}× real time  (ratio {wall3 / wall:.2f})")
+    print(f"  reference plain ComputedTorque, walk alone -> {sim3 / walk3:6.1f}× real time  (ratio {walk3 / walk_wall:.2f})")
     print(f"  target met: {sim / wall >= TARGET}")
 
 
