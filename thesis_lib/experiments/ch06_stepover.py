@@ -638,7 +638,7 @@ def fig6_27(seeds=None) -> Result:
 
 def _stance_joints(res) -> dict[str, np.ndarray]:
     """Stance 'ankle' (θ1, the stance shank from the vertical: the robot has no feet), knee and hip over time,
-    with rates by differentiating the joint map of the simulated θ̇ (piecewise per step)."""
+    with rates from the joint map applied to the simulated θ̇ (per step, NaN-separated at the impacts)."""
     from thesis_lib.robots.biped import ik
 
     t_all, q_all, dq_all = [], [], []
@@ -648,9 +648,10 @@ def _stance_joints(res) -> dict[str, np.ndarray]:
         q = np.stack([st.theta[:, 0], j["stance_knee"], j["stance_hip"]], axis=1)
         qd = np.stack([st.dtheta[:, 0], (jd["stance_knee"] - j["stance_knee"]) / 1e-6,
                        (jd["stance_hip"] - j["stance_hip"]) / 1e-6], axis=1)
-        t_all.append(st.t + st.t0)
-        q_all.append(q)
-        dq_all.append(qd)
+        # a NaN row after each step: the impact is a jump, so the curves are not joined across it
+        t_all.append(np.r_[st.t + st.t0, np.nan])
+        q_all.append(np.vstack([q, np.full((1, 3), np.nan)]))
+        dq_all.append(np.vstack([qd, np.full((1, 3), np.nan)]))
     return {"t": np.concatenate(t_all), "q": np.concatenate(q_all), "dq": np.concatenate(dq_all)}
 
 
@@ -676,7 +677,9 @@ def fig6_28(seeds=None) -> Result:
         ax.plot(nw["q"][:, k], nw["dq"][:, k], color="C0", lw=1.2, label="normal walking")
         ax.set_xlabel(f"{name} (rad)")
         ax.set_ylabel("rate (rad/s)")
-        dist.append(orbit_distance(np.c_[nw["q"][:, k], nw["dq"][:, k]], np.c_[so["q"][:, k], so["dq"][:, k]]))
+        a = np.c_[nw["q"][:, k], nw["dq"][:, k]]
+        b = np.c_[so["q"][:, k], so["dq"][:, k]]
+        dist.append(orbit_distance(a[np.isfinite(a).all(axis=1)], b[np.isfinite(b).all(axis=1)]))
     axes[0].legend(fontsize=7)
     ok = max(dist) > 0.1
     v = Value("fig6.28.phase_plane_differs", bool(ok), seeds=(0,),
