@@ -270,8 +270,7 @@
     the straight-leg height minus 2 cm (at most 0.73 m); the stance knee bends accordingly (walk.step_samples)
   checked_in: ch06_stepover.ipynb
 - where: §6.4 normal walking and the short gait after the obstacle
-  printed: "'several walking gait before obstacle detecting'; 'the legs are next to each other and it should step a
-    short gait'"
+  printed: "several gaits before the obstacle is detected; after it, the legs side by side and 'a short gait'"
   problem: neither the normal gait nor the short gait is given
   choice: normal gait = Gait 1's L_s and T_s with the 0.085 m foot lift of Table 6.1's normal steps; after the
     crossing step the trailing leg swings over the obstacle with the crossing gait's height and duration and lands
