@@ -21,7 +21,8 @@ def robot() -> FiveLinkBiped:
 
 @pytest.fixture(scope="module")
 def three_steps(robot):
-    return walk.walk(robot, [NORMAL] * 3)
+    # tight tolerance: the return-map test below resolves differences of 1e-4 (the library default rtol is 1e-4)
+    return walk.walk(robot, [NORMAL] * 3, rtol=1e-7)
 
 
 def _touchdown_state(robot):

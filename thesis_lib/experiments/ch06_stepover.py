@@ -480,7 +480,8 @@ def normal_walk():
     """Periodic normal walking (``n_normal_cycle`` steps of the normal gait) for the return map and Fig 6.28."""
     from thesis_lib.robots.biped import walk
 
-    return walk.walk(robot(), [S.normal_gait] * S.n_normal_cycle, hip_fraction=S.hip_fraction, rtol=S.rtol)
+    # tighter than the episodes' tolerance: the return map resolves small step-to-step differences
+    return walk.walk(robot(), [S.normal_gait] * S.n_normal_cycle, hip_fraction=S.hip_fraction, rtol=min(S.rtol, 1e-6))
 
 
 def return_map_table() -> pd.DataFrame:

@@ -436,7 +436,7 @@ def simulate_step(robot: FiveLinkBiped, theta0, dtheta0, gait: Sequence[float], 
         # the rectangle reaches GROUND_MARGIN below the ground so that points on the ground (feet) can be inside
         events.append(LegObstacle(x0=x_local, length=obstacle["length"], height=obstacle["height"] + GROUND_MARGIN,
                                   bottom=-GROUND_MARGIN, v=obstacle["v"], n_samples=8))
-    tr = robot.simulate(theta0, dtheta0, (0.0, 1.1 * T), torque=ctl, events=events, rtol=rtol, atol=rtol * 1e-2,
+    tr = robot.simulate(theta0, dtheta0, (0.0, 1.1 * T), torque=ctl, events=events, rtol=rtol, atol=rtol,
                         method="RK45", max_step=T / steps_per_T)
     log = StepLog((L, T, h), t0, stance_x, swing_leg, tr.t, tr.theta, tr.dtheta, tr.event, kind=kind)
     if tr.event == "touchdown":
