@@ -73,6 +73,7 @@ class StepoverSettings:
     hip_fraction: float = 0.6
     knee_limit_deg: float = 135.0             # feasibility criterion (stated, not from the thesis)
     rtol: float = 1e-4
+    tight_rtol: float = 1e-6                  # robustness check of the outcomes (tab6.x_tolerance)
     n_normal: int = 3                         # normal steps before the planner takes over (gap = d0 then)
     short_length: float = 0.1                 # m, the short gait after stepping over (legs side by side)
     n_after: int = 2                          # normal steps after the short gait
@@ -1005,3 +1006,16 @@ def tab6_x_landing(seeds=None) -> Result:
               f"{[float(x) for x in t.index[all_hit]]} m, some height clears for {[float(x) for x in t.index[some_free]]} m")
     v = Value("sec6.5.not_always_avoidable", ok, detail=detail, verdict=repro.QUAL_YES if ok else repro.QUAL_NO)
     return Result(t.reset_index(), [v])
+
+
+@register("tab6.x_tolerance", kind="table", chapter=6, title="Episode outcomes at the study tolerance vs a tight solver tolerance")
+def tab6_x_tolerance(seeds=None) -> Result:
+    """Robustness of the success counts: the centre condition of the study re-run with rtol = atol = 1e-6."""
+    seeds = _seeds(seeds, S.study_seeds)
+    tight = replace(S, rtol=S.tight_rtol)
+    a = episodes(seeds, S.recorded_length, S.demo_height, True, S)
+    b = episodes(seeds, S.recorded_length, S.demo_height, True, tight)
+    rows = [{"seed": x["seed"], "speed (m/s)": x["speed"], f"success (rtol {S.rtol:g})": x["success"],
+             f"success (rtol {S.tight_rtol:g})": y["success"], "same outcome": x["success"] == y["success"]}
+            for x, y in zip(a, b, strict=True)]
+    return Result(pd.DataFrame(rows))
