@@ -30,6 +30,7 @@ def test_points_link_lengths(th):
     assert dist("hip", "swing_knee") == pytest.approx(prm.l1)
     assert dist("swing_knee", "swing_foot") == pytest.approx(prm.l2)
     assert dist("hip", "torso_com") == pytest.approx(prm.r0)
+    assert dist("hip", "torso_top") == pytest.approx(prm.l0)
     assert dist("hip", "com_B") == pytest.approx(prm.r1) and dist("hip", "com_D") == pytest.approx(prm.r1)
     assert dist("stance_knee", "com_A") == pytest.approx(prm.r2)
     assert dist("swing_knee", "com_E") == pytest.approx(prm.r2)
@@ -152,6 +153,7 @@ def test_bad_input_raises():
         Touchdown(liftoff=0.0)
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
 def test_non_finite_state_raises_naming_time():
     def blow_up(t, th, w):
         return np.full(5, 1e306) if t > 0.05 else np.zeros(5)
