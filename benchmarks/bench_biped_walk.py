@@ -2,8 +2,7 @@
 
 Reports simulated seconds per wall second (target ≥ 100× real time) for the closed-loop episode of
 :func:`thesis_lib.experiments.ch06_stepover.run_episode` (learner training included, then the walk), and, as a
-reference in the same run, the same walk with the library's plain ``ComputedTorque`` (two model calls per
-torque) instead of :class:`~thesis_lib.robots.biped.walk.FusedComputedTorque`, and with a tighter tolerance.
+reference in the same run, the same walk with a 100× tighter solver tolerance.
 Wall-clock on a shared machine: compare ratios.
 """
 
@@ -13,8 +12,6 @@ import argparse
 import time
 
 from thesis_lib.experiments import ch06_stepover as E
-from thesis_lib.robots.biped import walk
-from thesis_lib.robots.biped.control import ComputedTorque
 
 TARGET = 100.0
 
@@ -41,13 +38,6 @@ def main() -> None:
     print(f"  walk alone {walk_wall:.2f} s wall                     ->  {sim / walk_wall:6.1f}× real time")
     sim2, wall2, walk2 = _episode(rtol=1e-6)
     print(f"  reference rtol 1e-6, walk alone          ->  {sim2 / walk2:6.1f}× real time  (ratio {walk2 / walk_wall:.2f})")
-    fused = walk.FusedComputedTorque
-    walk.FusedComputedTorque = ComputedTorque  # type: ignore[misc]
-    try:
-        sim3, wall3, walk3 = _episode()
-    finally:
-        walk.FusedComputedTorque = fused  # type: ignore[misc]
-    print(f"  reference plain ComputedTorque, walk alone -> {sim3 / walk3:6.1f}× real time  (ratio {walk3 / walk_wall:.2f})")
     print(f"  target met: {sim / wall >= TARGET}")
 
 

@@ -8,7 +8,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from thesis_lib.robots.biped import ik, walk
-from thesis_lib.robots.biped.control import ComputedTorque, JointReference
 from thesis_lib.robots.biped.model import FiveLinkBiped
 
 NORMAL = (0.5, 0.65, 0.085)
@@ -83,12 +82,6 @@ def test_impact_dissipates_energy(robot):
     k_minus = 0.5 * np.r_[dth, 0, 0] @ De @ np.r_[dth, 0, 0]
     qp = np.r_[imp.dtheta_plus, imp.base_velocity]
     assert 0.5 * qp @ De @ qp <= k_minus + 1e-9
-
-
-def test_fused_torque_equals_computed_torque(robot):
-    ref = JointReference.constant(np.array([0.1, 0.1, 0.0, -0.2, -0.1]))
-    th, dth = np.array([0.12, 0.08, 0.01, -0.25, -0.12]), np.array([0.3, -0.1, 0.2, 0.5, -0.4])
-    assert np.allclose(walk.FusedComputedTorque(robot, ref)(0.0, th, dth), ComputedTorque(robot, ref)(0.0, th, dth))
 
 
 def test_two_link_ik_closes(robot):

@@ -329,25 +329,6 @@ def step_reference(theta0: NDArray[np.float64], dtheta0: NDArray[np.float64], L:
     return JointReference(pos=lambda tt: r.at(tt)[0], vel=lambda tt: r.at(tt)[1], acc=lambda tt: r.at(tt)[2])
 
 
-class FusedComputedTorque(ComputedTorque):
-    """The same control law as :class:`~thesis_lib.robots.biped.control.ComputedTorque`, with M and C θ̇ + G from
-    one call of the generated model function (speed only; a test checks both give the same torque)."""
-
-    def __init__(self, robot: FiveLinkBiped, reference: JointReference, **kw: Any) -> None:
-        super().__init__(robot, reference, **kw)
-        from thesis_lib.robots.biped.derivation import param_vector
-        from thesis_lib.robots.biped.model import generated
-
-        self._MH = generated(robot.model).MH
-        self._pv = np.array(param_vector(robot.params), dtype=float)
-
-    def __call__(self, t: float, theta: np.ndarray, dtheta: np.ndarray) -> np.ndarray:
-        r = self.reference
-        v = r.acc(t) + self.Kd * (r.vel(t) - dtheta) + self.Kp * (r.pos(t) - theta)
-        M, h = self._MH(theta, dtheta, self._pv)
-        return np.asarray(M, dtype=float) @ v + np.asarray(h, dtype=float).reshape(5)
-
-
 @dataclass
 class StepLog:
     """One simulated single support (stance frame; ``stance_x`` places it in the world)."""
@@ -429,7 +410,7 @@ def simulate_step(robot: FiveLinkBiped, theta0, dtheta0, gait: Sequence[float], 
     p = robot.params
     ref = step_reference(np.asarray(theta0, float), np.asarray(dtheta0, float), L, T, h, p.l1, p.l2,
                          hip_fraction=hip_fraction, blend=blend)
-    ctl = FusedComputedTorque(robot, ref)
+    ctl = ComputedTorque(robot, ref)  # the integrator shares M and C θ̇ + G with it (same robot)
     events: list[Any] = [Touchdown(liftoff=0.01)]
     if obstacle is not None:
         x_local = obstacle["x0"] + obstacle["v"] * t0 - stance_x
