@@ -17,6 +17,7 @@ parts:
         sections:
           - file: ch06_biped_control
           - file: ch06_biped_lowlevel
+          - file: ch06_stepover
       - file: ch07_conclusions
   - caption: Appendices
     chapters:
