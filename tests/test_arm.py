@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from thesis_lib.robots.arm import (
@@ -98,6 +98,9 @@ def test_pseudo_inverse_step_has_minimum_norm(q, xdot, seed):
 @given(angles, st.integers(0, 2**31 - 1))
 def test_null_space_term_does_not_move_end_effector_to_first_order(q, seed):
     J = ARM.jacobian(q)
+    # at (near-)singular postures the pseudo-inverse amplifies round-off by 1/σ_min (J J⁺ ≠ I to 1e-10 once
+    # σ_min ≈ 1e-7, e.g. a stretched arm); the library uses damped least squares there (tested below)
+    assume(np.linalg.svd(J, compute_uv=False)[-1] > 1e-3)
     z = np.random.default_rng(seed).normal(size=5)
     dq = resolved_rate_step(J, np.zeros(2), qdot_a=z)
     assert np.allclose(J @ dq, 0.0, atol=1e-10)
