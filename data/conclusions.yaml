@@ -61,8 +61,8 @@ conclusions:
       Designing the two control levels separately works: the high level plans footsteps with SOFQL and
       generates foot trajectories and joint angles, the low level uses HCFCMAC to learn the predicted swing
       trajectory and track it; this is shown for a footless robot in the sagittal plane.
-    evidence: ["fig6.15.*", "fig6.16.*", "fig6.17.*", "fig6.18.*", "fig6.22.*", "tab6.3.*", "fig6.24.*", "fig6.25.*", "fig6.26.*", "fig6.30a.*", "fig6.30b.*"]
-    notebooks: [ch06_biped_control]
+    evidence: ["fig6.15.*", "fig6.16.*", "fig6.17.*", "fig6.18.*", "fig6.22.*", "tab6.3.*", "fig6.24.*", "fig6.25.*", "fig6.26.*", "fig6.28.*", "fig6.30a.*", "fig6.30b.*", "sec6.5.*"]
+    notebooks: [ch06_biped_control, ch06_biped_lowlevel, ch06_stepover]
   - id: c6.sofql_computing_time
     where: "§7.1, closing paragraph"
     text: >-
@@ -76,7 +76,7 @@ conclusions:
       HCFCMAC can predict the swing trajectory while the robot moves, in line with the predictive role
       ascribed to the cerebellum.
     evidence: ["fig6.16.*", "fig6.17.*", "fig6.18.*"]
-    notebooks: [ch06_biped_control]
+    notebooks: [ch06_biped_lowlevel]
 
 research_questions:
   - id: Q1
@@ -112,12 +112,12 @@ research_questions:
   - id: Q7
     question: Which control strategy lets a biped step over an obstacle?
     answer_in_thesis: "§5.5, §6.3-6.4 (high-level/low-level split)"
-    notebooks: [ch05_footstep_planning, ch06_biped_control]
-    evidence: ["tab6.1.*", "tab6.3.*", "fig6.22.*", "fig6.30a.*", "fig6.30b.*"]
+    notebooks: [ch05_footstep_planning, ch06_biped_control, ch06_stepover]
+    evidence: ["tab6.1.*", "tab6.3.*", "fig6.22.*", "fig6.30a.*", "fig6.30b.*", "sec6.5.*"]
   - id: Q8
     question: How can one assess whether the proposed CMAC predicts the swing trajectory?
     answer_in_thesis: "§6.3.2, Figs 6.16-6.21"
-    notebooks: [ch06_biped_control]
+    notebooks: [ch06_biped_lowlevel]
     evidence: ["fig6.16.*", "fig6.17.*", "fig6.18.*"]
 
 objectives:
@@ -139,5 +139,5 @@ objectives:
   - id: O4
     objective: Evaluate HCFCMAC together with the footstep planner for a biped stepping over a moving obstacle.
     thesis_claims_met: "§7.1 closing paragraph"
-    notebooks: [ch06_biped_control]
-    evidence: ["tab6.1.*", "tab6.3.*", "fig6.16.*", "fig6.22.*", "fig6.30a.*", "fig6.30b.*"]
+    notebooks: [ch06_biped_control, ch06_biped_lowlevel, ch06_stepover]
+    evidence: ["tab6.1.*", "tab6.3.*", "fig6.16.*", "fig6.22.*", "fig6.30a.*", "fig6.30b.*", "sec6.5.*"]
