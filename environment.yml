@@ -22,7 +22,7 @@ dependencies:
   - pytest>=8
   - hypothesis>=6.100
   - ruff>=0.6
-  - ipykernel>=6.29
+  - ipykernel>=6.29,<7
   - pip:
       - jupyter-book==1.0.4.post1
       - sphinx==7.4.7
