@@ -22,9 +22,8 @@ from pybtex.plugin import find_plugin  # noqa: E402
 THESIS = config.ROOT.parent / "shared" / "thesis" / "000_0a85f5cb05f18e9b.txt"
 MY_REGISTRY = ["ch01.yaml", "ch02.yaml", "ch06.yaml", "ch07.yaml"]
 MY_ERRATA = ["ch06.yaml", "front_matter.yaml"]
-NOTEBOOKS = {"ch01_introduction", "ch02_literature_timeline", "ch03_cmac_qlearning", "ch03_q_lambda",
-             "ch04_fuzzy_cmac_hcfcmac", "ch04_arm_control", "ch05_footstep_planning", "ch06_biped_dynamics",
-             "ch06_biped_control", "ch07_conclusions"}
+# the chapter pages (appendices and the report excluded): every notebook named ch*.ipynb in book/
+NOTEBOOKS = {p.stem for p in (Path(__file__).resolve().parents[1] / "book").glob("ch*.ipynb")}
 # keys whose year suffix is the thesis's own label (Barto 1995a/1995b), not our duplicate rule
 THESIS_LABELLED = {"barto1995"}
 # entries for which the printed reference gives no title
