@@ -47,14 +47,19 @@ assets: $(ASSETS)/.done
 # too when the results folder is missing or a corrupt results file was set aside (chNN.json.corrupt).
 # --all re-reads every page (unchanged notebooks come from the execution cache, so this is cheap) so that
 # the report pages, which are always re-executed, see the current results.
+# A notebook execution has been seen to stall (kernel idle, client waiting) in 2 of 5 full builds; the cell
+# timeout of _config.yml (300 s) turns a stall into a failure and the build is retried once (the pages
+# already executed come from the cache).
+BOOK_BUILD = $(VENV)/bin/jupyter-book build book --builder html --all -W -n --keep-going
+
 book: $(STAMP) $(ASSETS)/.done
 	env -u THESIS_QUICK $(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint --results build/results/full
-	env -u THESIS_QUICK $(VENV)/bin/jupyter-book build book --builder html --all -W -n --keep-going
+	env -u THESIS_QUICK $(BOOK_BUILD) || { echo "book build failed: retrying once"; env -u THESIS_QUICK $(BOOK_BUILD); }
 	@echo "Book: book/_build/html/index.html"
 
 book-quick: $(STAMP) $(ASSETS)/.done
 	THESIS_QUICK=1 $(PY) -m thesis_lib cache-guard $(CACHE) --stamp book/_build/.fingerprint --results build/results/quick
-	THESIS_QUICK=1 $(VENV)/bin/jupyter-book build book --builder html --all -W -n --keep-going
+	THESIS_QUICK=1 $(BOOK_BUILD) || { echo "book build failed: retrying once"; THESIS_QUICK=1 $(BOOK_BUILD); }
 
 test: $(STAMP)
 	rm -rf build/results/quick

@@ -8,7 +8,7 @@ exclude_patterns: [_build, _offline_static, "**.ipynb_checkpoints", README.md]
 
 execute:
   execute_notebooks: cache  # cache in book/_build/.jupyter_cache (myst-nb default); see Makefile
-  timeout: 900
+  timeout: 300  # per cell; the slowest full-mode cell takes about 100 s (see Makefile: one retry)
   allow_errors: false
   stderr_output: show
 

@@ -141,8 +141,9 @@ def test_makefile_guards_the_cache_the_book_uses() -> None:
     build must re-read every page so that the always-executed report pages see current results."""
     mk = (ROOT / "Makefile").read_text()
     book_rule = mk.split("\nbook:", 1)[1].split("\n\n", 1)[0]
-    assert book_rule.index("cache-guard") < book_rule.index("jupyter-book build")
-    assert "--all" in book_rule
+    build = re.search(r"^BOOK_BUILD\s*=\s*(.+)$", mk, re.M).group(1)
+    assert "jupyter-book build" in build and "--all" in build
+    assert book_rule.index("cache-guard") < book_rule.index("$(BOOK_BUILD)")
     assert re.search(r"^CACHE\s*:=\s*book/_build/\.jupyter_cache\s*$", mk, re.M)
     cfg = yaml.safe_load((BOOK / "_config.yml").read_text())
     assert not cfg["execute"].get("cache"), "set no execute.cache: myst-nb then uses book/_build/.jupyter_cache"
