@@ -15,21 +15,14 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from widget_moves import Pipe  # noqa: E402
+from widget_moves import Pipe, attach  # noqa: E402
 
 
 def main() -> int:
     page = Path(sys.argv[1])
     cdp = Pipe(page)
     try:
-        targets = cdp.call("Target.getTargets")["targetInfos"]
-        target = next(t for t in targets if t["type"] == "page")
-        session = cdp.call("Target.attachToTarget", {"targetId": target["targetId"], "flatten": True})["sessionId"]
-
-        def js(expr: str):
-            r = cdp.call("Runtime.evaluate", {"expression": expr, "returnByValue": True}, session)
-            return r.get("result", {}).get("value")
-
+        _, js = attach(cdp)
         frame = ("(() => { const s = document.querySelector('.animation input[type=range]');"
                  " return s ? Number(s.value) : null; })()")
         before = None

@@ -73,18 +73,24 @@ class Pipe:
         shutil.rmtree(self.profile, ignore_errors=True)
 
 
+def attach(cdp: Pipe):
+    """Attach to the page target; return (session id, ``js(expr)`` evaluating an expression in the page)."""
+    targets = cdp.call("Target.getTargets")["targetInfos"]
+    target = next(t for t in targets if t["type"] == "page")
+    session = cdp.call("Target.attachToTarget", {"targetId": target["targetId"], "flatten": True})["sessionId"]
+
+    def js(expr: str):
+        r = cdp.call("Runtime.evaluate", {"expression": expr, "returnByValue": True}, session)
+        return r.get("result", {}).get("value")
+
+    return session, js
+
+
 def main() -> int:
     page = Path(sys.argv[1])
     cdp = Pipe(page)
     try:
-        targets = cdp.call("Target.getTargets")["targetInfos"]
-        target = next(t for t in targets if t["type"] == "page")
-        session = cdp.call("Target.attachToTarget", {"targetId": target["targetId"], "flatten": True})["sessionId"]
-
-        def js(expr: str):
-            r = cdp.call("Runtime.evaluate", {"expression": expr, "returnByValue": True}, session)
-            return r.get("result", {}).get("value")
-
+        session, js = attach(cdp)
         readout = "(() => { const r = document.querySelector('.widget-readout'); return r ? (r.value ?? r.textContent) : null; })()"
         before = None
         for _ in range(60):
